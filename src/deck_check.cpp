@@ -154,6 +154,7 @@ private:
     void check_sweep();
     void check_studies();
     void check_blade_model();
+    void check_forced();
     void throw_if_any();
     const GivenValue* first_of(const std::string& name) const;
     void assemble_blades(Case& c);
@@ -394,7 +395,8 @@ void Builder::check_studies()
                  "NMC = " + std::to_string(*nmc_) +
                      " with SIGMAF = 0 draws the tuned rotor every time; "
                      "allowed SIGMAF > 0 with NMC > 0, or SWEEP = 'SIGMAF'");
-    if (*nmc_ == 0 && has("SIGMAF"))
+    const bool worst = has("IWORST") && integer("IWORST") == 1;  // SIGMAF bounds the search
+    if (*nmc_ == 0 && has("SIGMAF") && !worst)
         bad_.add(value("SIGMAF").pos,
                  "SIGMAF = " + real_text(real("SIGMAF")) +
                      " has no effect without Monte Carlo samples (NMC = 0); "
@@ -444,6 +446,46 @@ void Builder::check_blade_model()
     check_frequency_or_departure("FBLADEB", "GAMMAB");
 }
 
+// IFORCE = 1 needs EO (0..N-1) and the report form (IPK = 0); IWORST = 1
+// needs SIGMAF > 0; a band FRFROM < FRTO; FEXCH only with IBLADE = 2; the
+// forced-response variables do nothing without IFORCE = 1 (AFLIM without NMC).
+void Builder::check_forced()
+{
+    const bool on = has("IFORCE") && integer("IFORCE") == 1;
+    auto no_effect = [&](const char* v, const std::string& without, const std::string& with) {
+        if (has(v))
+            bad_.add(value(v).pos, std::string(v) + " = " + value_text(value(v)) +
+                                       " has no effect without " + without + "; allowed " +
+                                       with + " with " + v + ", or no " + v);
+    };
+    if (!on) {
+        for (const char* v : {"EO", "FEXCH", "FEXCA", "FRFROM", "FRTO", "NFRF", "IWORST", "AFLIM"})
+            no_effect(v, "IFORCE = 1", "IFORCE = 1");
+        return;
+    }
+    need("EO", "IFORCE = 1");
+    if (has("EO") && integer("EO") >= n_)
+        bad_.add(value("EO").pos, "EO = " + value_text(value("EO")) +
+                                      " is not an engine order of " + std::to_string(n_) +
+                                      " blades; allowed 0 <= EO <= NBLADE - 1");
+    if (has("FRFROM") && has("FRTO") && !(real("FRFROM") < real("FRTO")))
+        bad_.add(value("FRTO").pos, "FRTO = " + real_text(real("FRTO")) +
+                                        " is not above FRFROM = " + real_text(real("FRFROM")) +
+                                        "; allowed FRFROM < FRTO");
+    if (iblade_ && *iblade_ == 1) no_effect("FEXCH", "IBLADE = 2", "IBLADE = 2");
+    if (nmc_ && *nmc_ == 0) no_effect("AFLIM", "NMC > 0", "NMC > 0");
+    if (has("IWORST") && integer("IWORST") == 1 && !given_bad_.count("SIGMAF") &&
+        !(real("SIGMAF") > 0.0))
+        bad_.add(value("IWORST").pos,
+                 "IWORST = 1 searches mistuning patterns with |w_k/w0 - 1| <= SIGMAF, but "
+                 "SIGMAF = 0; allowed SIGMAF > 0 with IWORST = 1");
+    if (has("IPK") && integer("IPK") == 1)
+        bad_.add(value("IPK").pos,
+                 "IPK = 1 with IFORCE = 1: the forced response takes the report form's "
+                 "coefficients at RFREQ (frequency-consistent coefficients over the band are "
+                 "not implemented); allowed IPK = 0 with IFORCE = 1");
+}
+
 void Builder::throw_if_any()
 {
     if (bad_.list.empty()) return;
@@ -468,6 +510,7 @@ Case Builder::build()
     if (sweep_ && !sweep_->empty()) check_sweep();
     check_studies();
     check_blade_model();
+    check_forced();
     throw_if_any();
     return assemble();
 }
@@ -591,6 +634,15 @@ Case Builder::assemble()
     c.iterf = static_cast<int>(integer("ITERF"));
     c.ipk = static_cast<int>(integer("IPK"));
     c.npk = static_cast<int>(integer("NPK"));
+    c.iforce = static_cast<int>(integer("IFORCE"));
+    c.eo = has("EO") ? static_cast<int>(integer("EO")) : 0;
+    if (has("FEXCH")) c.fexch = value("FEXCH").z;
+    if (has("FEXCA")) c.fexca = value("FEXCA").z;
+    c.frfrom_hz = has("FRFROM") ? real("FRFROM") : 0.0;  // 0: the table's rule, from the poles
+    c.frto_hz = has("FRTO") ? real("FRTO") : 0.0;
+    c.nfrf = static_cast<int>(integer("NFRF"));
+    c.iworst = static_cast<int>(integer("IWORST"));
+    c.aflim = real("AFLIM");
     return c;
 }
 

@@ -4,6 +4,7 @@
 // coefficients), eigenvalues (Appendix A Eq. 21), mode shapes, harmonic
 // strengths, summary verdict. Widths are fixed; no line exceeds 132 columns.
 #include "listing.hpp"
+#include "listing_forced.hpp"
 
 #include "listing_blade.hpp"
 
@@ -616,6 +617,7 @@ std::string studies_listing(const Case& c, const Studies& st)
         s += least_line("CONSISTENT", least_stable(it.consistent));
         s += eigen_section(c, it.consistent);
     }
+    if (st.forced) s += forced_listing(c, *st.forced);
     return s;
 }
 

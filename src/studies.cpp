@@ -5,6 +5,7 @@
 #include "studies.hpp"
 
 #include "failure.hpp"
+#include "forced_study.hpp"
 #include "lapack.hpp"
 #include "parallel.hpp"
 #include "pk.hpp"
@@ -293,6 +294,7 @@ Studies run_studies(const Case& c, const CaseResult& base, int nthreads)
         st.have_iterf = true;
         st.iterf = iterate_frequency(c, base);
     }
+    if (c.iforce == 1) st.forced = std::make_shared<ForcedStudy>(forced_study(c, base, nthreads));
     return st;
 }
 

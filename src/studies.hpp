@@ -11,6 +11,7 @@
 #include "sweep.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -71,7 +72,9 @@ struct IterfResult {
 // 1e-8 relative (at most 100 passes; NumericalFailure otherwise).
 IterfResult iterate_frequency(const Case& c, const CaseResult& one_shot);
 
-// The studies a case asks for (NMC > 0, SWEEP set, ITERF = 1).
+struct ForcedStudy;  // forced_study.hpp
+
+// The studies a case asks for (NMC > 0, SWEEP set, ITERF = 1, IFORCE = 1).
 struct Studies {
     bool have_monte_carlo = false;
     MonteCarloResult monte_carlo;
@@ -79,6 +82,7 @@ struct Studies {
     SweepResult sweep;
     bool have_iterf = false;
     IterfResult iterf;
+    std::shared_ptr<const ForcedStudy> forced;  // IFORCE = 1 (null otherwise)
 };
 Studies run_studies(const Case& c, const CaseResult& base, int nthreads);
 

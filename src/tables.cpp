@@ -4,6 +4,7 @@
 #include "tables.hpp"
 
 #include "failure.hpp"
+#include "listing_forced.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -178,6 +179,7 @@ std::map<std::string, std::string> study_tables(const Case& c, const Studies& st
         for (const Boundary& x : st.sweep.boundaries)
             b += num(x.value) + "," + num(x.freq_hz) + "," + std::to_string(x.nd) + "\n";
     }
+    if (st.forced) files.merge(forced_tables(c, *st.forced));
     return files;
 }
 

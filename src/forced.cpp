@@ -1,0 +1,362 @@
+// Forced response from one eigen-decomposition, located peaks, the tuned
+// travelling wave and the amplification factor (forced.hpp; docs/theory.md §8.3).
+#include "forced.hpp"
+
+#include "failure.hpp"
+#include "lapack.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace mistflut {
+
+namespace {
+
+bool finite(cplx v) { return std::isfinite(v.real()) && std::isfinite(v.imag()); }
+
+// zgeev with left and right vectors of a row-major D x D matrix; vl, vr
+// column-major (vector j at j D).
+void eigen_left_right(int n, const std::vector<cplx>& a_rowmajor, std::vector<cplx>& values,
+                      std::vector<cplx>& vl, std::vector<cplx>& vr)
+{
+    const std::size_t nn = static_cast<std::size_t>(n);
+    std::vector<cplx> a(nn * nn);
+    for (std::size_t i = 0; i < nn; ++i)
+        for (std::size_t j = 0; j < nn; ++j) a[i + j * nn] = a_rowmajor[i * nn + j];
+    values.assign(nn, cplx(0.0, 0.0));
+    vl.assign(nn * nn, cplx(0.0, 0.0));
+    vr.assign(nn * nn, cplx(0.0, 0.0));
+    std::vector<double> rwork(2 * nn);
+    int lwork = -1, info = 0;
+    cplx query(0.0, 0.0);
+    zgeev_("V", "V", &n, a.data(), &n, values.data(), vl.data(), &n, vr.data(), &n, &query,
+           &lwork, rwork.data(), &info, 1, 1);
+    if (info != 0)
+        throw NumericalFailure("forced response: zgeev workspace query info = " +
+                               std::to_string(info));
+    lwork = std::max(static_cast<int>(query.real()), 2 * n);
+    std::vector<cplx> work(static_cast<std::size_t>(lwork));
+    zgeev_("V", "V", &n, a.data(), &n, values.data(), vl.data(), &n, vr.data(), &n, work.data(),
+           &lwork, rwork.data(), &info, 1, 1);
+    if (info != 0)
+        throw NumericalFailure("forced response: zgeev info = " + std::to_string(info));
+}
+
+// Solves the m x m system a x = b in place (row-major a) by Gaussian
+// elimination with partial pivoting. Throws NumericalFailure when singular.
+void solve_small(int m, std::vector<cplx>& a, std::vector<cplx>& b)
+{
+    for (int col = 0; col < m; ++col) {
+        int piv = col;
+        for (int i = col + 1; i < m; ++i)
+            if (std::abs(a[i * m + col]) > std::abs(a[piv * m + col])) piv = i;
+        if (!(std::abs(a[piv * m + col]) > 0.0))
+            throw NumericalFailure("forced response: left and right eigenvectors of a cluster "
+                                   "are not independent (defective Z)");
+        if (piv != col) {
+            for (int j = 0; j < m; ++j) std::swap(a[col * m + j], a[piv * m + j]);
+            std::swap(b[col], b[piv]);
+        }
+        for (int i = col + 1; i < m; ++i) {
+            const cplx f = a[i * m + col] / a[col * m + col];
+            for (int j = col; j < m; ++j) a[i * m + j] -= f * a[col * m + j];
+            b[i] -= f * b[col];
+        }
+    }
+    for (int i = m - 1; i >= 0; --i) {
+        cplx s = b[i];
+        for (int j = i + 1; j < m; ++j) s -= a[i * m + j] * b[j];
+        b[i] = s / a[i * m + i];
+    }
+}
+
+// c = V^-1 g cluster by cluster: c_G = (W_G^H V_G)^-1 W_G^H g.
+std::vector<cplx> modal_coefficients(int n, const std::vector<cplx>& values,
+                                     const std::vector<cplx>& vl, const std::vector<cplx>& vr,
+                                     const std::vector<cplx>& g)
+{
+    double big = 0.0;
+    for (const cplx& v : values) big = std::max(big, std::abs(v));
+    const double tol = 1e-6 * big;
+    std::vector<int> cluster(n, -1);
+    std::vector<cplx> c(n);
+    for (int j = 0; j < n; ++j) {
+        if (cluster[j] >= 0) continue;
+        std::vector<int> members;
+        for (int i = j; i < n; ++i)
+            if (cluster[i] < 0 && std::abs(values[i] - values[j]) <= tol) {
+                cluster[i] = j;
+                members.push_back(i);
+            }
+        const int m = static_cast<int>(members.size());
+        std::vector<cplx> a(static_cast<std::size_t>(m) * m), rhs(m);
+        for (int p = 0; p < m; ++p) {
+            const cplx* w = &vl[static_cast<std::size_t>(members[p]) * n];
+            for (int k = 0; k < n; ++k) rhs[p] += std::conj(w[k]) * g[k];
+            for (int q = 0; q < m; ++q) {
+                const cplx* v = &vr[static_cast<std::size_t>(members[q]) * n];
+                cplx s(0.0, 0.0);
+                for (int k = 0; k < n; ++k) s += std::conj(w[k]) * v[k];
+                a[static_cast<std::size_t>(p) * m + q] = s;
+            }
+        }
+        solve_small(m, a, rhs);
+        for (int p = 0; p < m; ++p) c[members[p]] = rhs[p];
+    }
+    return c;
+}
+
+// 1/(1 - Omega^2 lambda_j) for every j.
+std::vector<cplx> resolvent(const ModalResponse& r, double omega)
+{
+    std::vector<cplx> d(r.lambda.size());
+    for (std::size_t j = 0; j < d.size(); ++j) d[j] = 1.0 / (1.0 - omega * omega * r.lambda[j]);
+    return d;
+}
+
+// |y_k|^2 and its derivative with respect to Omega.
+void amplitude2_and_slope(const ModalResponse& r, int k, double omega, double& a2,
+                          double& slope)
+{
+    const std::size_t dim = r.lambda.size();
+    a2 = slope = 0.0;
+    for (int m = 0; m < r.nmode; ++m) {
+        const cplx* b = &r.b[(static_cast<std::size_t>(k) * r.nmode + m) * dim];
+        cplx y(0.0, 0.0), dy(0.0, 0.0);
+        for (std::size_t j = 0; j < dim; ++j) {
+            const cplx d = 1.0 / (1.0 - omega * omega * r.lambda[j]);
+            y += b[j] * d;
+            dy += b[j] * (2.0 * omega * r.lambda[j]) * d * d;
+        }
+        a2 += std::norm(y);
+        slope += 2.0 * (std::conj(y) * dy).real();
+    }
+}
+
+double amplitude2(const ModalResponse& r, int k, double omega)
+{
+    double a2 = 0.0, slope = 0.0;
+    amplitude2_and_slope(r, k, omega, a2, slope);
+    return a2;
+}
+
+// The sample frequencies of rotor_peaks, ascending, in [lo, hi].
+std::vector<double> peak_grid(const ModalResponse& r, double lo, double hi)
+{
+    std::vector<double> x;
+    for (int i = 0; i <= 32; ++i) x.push_back(lo + (hi - lo) * i / 32.0);
+    for (const cplx& l : r.lambda) {
+        const cplx pole = std::sqrt(1.0 / l);  // Omega of the pole, Re > 0
+        const double w = std::fabs(pole.real()), half = std::fabs(pole.imag());
+        for (double v : {w - half, w, w + half})
+            if (v > lo && v < hi) x.push_back(v);
+    }
+    std::sort(x.begin(), x.end());
+    x.erase(std::unique(x.begin(), x.end()), x.end());
+    const std::size_t n = x.size();
+    for (std::size_t i = 0; i + 1 < n; ++i) x.push_back(0.5 * (x[i] + x[i + 1]));
+    std::sort(x.begin(), x.end());
+    return x;
+}
+
+// The maximum of |y_k| in [a, b] around a sampled local maximum: golden
+// section to 1e-7 relative, then bisection on the slope's sign.
+BladePeak refine_peak(const ModalResponse& r, int k, double a, double b)
+{
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    double x1 = b - g * (b - a), x2 = a + g * (b - a);
+    double f1 = amplitude2(r, k, x1), f2 = amplitude2(r, k, x2);
+    while (b - a > 1e-7 * b) {
+        if (f1 >= f2) {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - g * (b - a);
+            f1 = amplitude2(r, k, x1);
+        } else {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + g * (b - a);
+            f2 = amplitude2(r, k, x2);
+        }
+    }
+    double fa = 0.0, sa = 0.0, fb = 0.0, sb = 0.0;
+    amplitude2_and_slope(r, k, a, fa, sa);
+    amplitude2_and_slope(r, k, b, fb, sb);
+    double x = f1 >= f2 ? x1 : x2;
+    if (sa > 0.0 && sb < 0.0) {
+        for (int it = 0; it < 200 && b - a > 1e-14 * b; ++it) {
+            const double mid = 0.5 * (a + b);
+            double fm = 0.0, sm = 0.0;
+            amplitude2_and_slope(r, k, mid, fm, sm);
+            (sm > 0.0 ? a : b) = mid;
+        }
+        x = 0.5 * (a + b);
+    } else if (fa > std::max(f1, f2) || fb > std::max(f1, f2)) {
+        x = fa >= fb ? a : b;  // the maximum is at an end of the band
+    }
+    return BladePeak{x, std::sqrt(amplitude2(r, k, x))};
+}
+
+}  // namespace
+
+ModalResponse modal_response(int nblade, int nmode, const std::vector<cplx>& z,
+                             const std::vector<cplx>& g, const std::vector<cplx>& fshape)
+{
+    const int n = nblade * nmode;
+    if (z.size() != static_cast<std::size_t>(n) * n || g.size() != static_cast<std::size_t>(n))
+        throw std::invalid_argument("modal_response: sizes");
+    ModalResponse r;
+    r.nblade = nblade;
+    r.nmode = nmode;
+    r.fshape = fshape;
+    std::vector<cplx> vl, vr;
+    eigen_left_right(n, z, r.lambda, vl, vr);
+    const std::vector<cplx> c = modal_coefficients(n, r.lambda, vl, vr, g);
+    r.b.resize(static_cast<std::size_t>(n) * n);
+    for (int k = 0; k < nblade; ++k)
+        for (int m = 0; m < nmode; ++m)
+            for (int j = 0; j < n; ++j) {
+                const cplx v = vr[static_cast<std::size_t>(j) * n + m * nblade + k] * c[j];
+                if (!finite(v))
+                    throw NumericalFailure("forced response: modal coefficient not finite");
+                r.b[(static_cast<std::size_t>(k) * nmode + m) * n + j] = v;
+            }
+    return r;
+}
+
+std::vector<cplx> blade_response(const ModalResponse& r, int k, double omega)
+{
+    const std::vector<cplx> d = resolvent(r, omega);
+    std::vector<cplx> y(r.nmode);
+    for (int m = 0; m < r.nmode; ++m) {
+        const cplx* b = &r.b[(static_cast<std::size_t>(k) * r.nmode + m) * d.size()];
+        for (std::size_t j = 0; j < d.size(); ++j) y[m] += b[j] * d[j];
+    }
+    return y;
+}
+
+double blade_amplitude(const ModalResponse& r, int k, double omega)
+{
+    return std::sqrt(amplitude2(r, k, omega));
+}
+
+double blade_phase_deg(const ModalResponse& r, int k, double omega)
+{
+    const std::vector<cplx> y = blade_response(r, k, omega);
+    cplx s(0.0, 0.0);
+    for (int m = 0; m < r.nmode; ++m) s += std::conj(r.fshape[m]) * y[m];
+    return phase_degrees(s);
+}
+
+std::vector<BladePeak> rotor_peaks(const ModalResponse& r, double lo, double hi)
+{
+    const std::vector<double> x = peak_grid(r, lo, hi);
+    const std::size_t nx = x.size(), dim = r.lambda.size();
+    std::vector<double> amp2(nx * r.nblade, 0.0);  // amp2[i N + k]
+    for (std::size_t i = 0; i < nx; ++i) {
+        const std::vector<cplx> d = resolvent(r, x[i]);
+        for (int k = 0; k < r.nblade; ++k)
+            for (int m = 0; m < r.nmode; ++m) {
+                const cplx* b = &r.b[(static_cast<std::size_t>(k) * r.nmode + m) * dim];
+                cplx y(0.0, 0.0);
+                for (std::size_t j = 0; j < dim; ++j) y += b[j] * d[j];
+                amp2[i * r.nblade + k] += std::norm(y);
+            }
+    }
+    std::vector<BladePeak> peaks(r.nblade);
+    for (int k = 0; k < r.nblade; ++k) {
+        auto at = [&](std::size_t i) { return amp2[i * r.nblade + k]; };
+        double top = 0.0;
+        for (std::size_t i = 0; i < nx; ++i) top = std::max(top, at(i));
+        if (!std::isfinite(top)) throw NumericalFailure("forced response: amplitude not finite");
+        for (std::size_t i = 0; i < nx; ++i) {
+            const bool up = i == 0 || at(i) >= at(i - 1), down = i + 1 == nx || at(i) >= at(i + 1);
+            if (!up || !down || at(i) < top / 16.0) continue;  // |y| within a factor 4
+            const BladePeak p = refine_peak(r, k, x[i == 0 ? 0 : i - 1], x[std::min(i + 1, nx - 1)]);
+            if (p.amp > peaks[k].amp) peaks[k] = p;
+        }
+    }
+    return peaks;
+}
+
+std::vector<cplx> force_shape(const Case& c, int nmode)
+{
+    if (c.iblade == 1) return {c.fexca};
+    if (c.iblade == 2) return {c.fexch, c.fexca};
+    if (static_cast<int>(c.fexcm.size()) != nmode)
+        throw std::invalid_argument("forced response: FEXCM needs one force per blade mode");
+    return c.fexcm;
+}
+
+std::vector<cplx> engine_order_force(int nblade, int eo, const std::vector<cplx>& fshape)
+{
+    const int nmode = static_cast<int>(fshape.size());
+    std::vector<cplx> f(static_cast<std::size_t>(nmode) * nblade);
+    for (int k = 1; k <= nblade; ++k) {
+        // exp(i k beta_EO) with the phase reduced mod N exactly.
+        const double beta = 2.0 * pi * static_cast<double>((static_cast<long long>(k) * eo) %
+                                                           nblade) /
+                            nblade;
+        const cplx e(std::cos(beta), std::sin(beta));
+        for (int m = 0; m < nmode; ++m) f[static_cast<std::size_t>(m) * nblade + k - 1] = e * fshape[m];
+    }
+    return f;
+}
+
+std::vector<cplx> compliance_times(const std::vector<cplx>& abar, const std::vector<cplx>& f)
+{
+    const std::size_t n = f.size();
+    std::vector<cplx> g(n);
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j) g[i] += abar[i * n + j] * f[j];
+    return g;
+}
+
+Band forced_band(const Case& c, const std::vector<cplx>& lambda)
+{
+    double lo = 0.0, hi = 0.0;
+    for (std::size_t j = 0; j < lambda.size(); ++j) {
+        const double w = std::fabs(std::sqrt(1.0 / lambda[j]).real());
+        lo = j == 0 ? w : std::min(lo, w);
+        hi = j == 0 ? w : std::max(hi, w);
+    }
+    Band b{0.95 * lo, 1.05 * hi};
+    if (c.frfrom_hz > 0.0) b.lo = c.frfrom_hz / c.fref_hz;
+    if (c.frto_hz > 0.0) b.hi = c.frto_hz / c.fref_hz;
+    return b;
+}
+
+Case tuned_case(const Case& c)
+{
+    Case t = c;
+    auto mean = [](const std::vector<double>& v) {
+        double s = 0.0;
+        for (double x : v) s += x;
+        return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+    };
+    std::fill(t.gamma.begin(), t.gamma.end(), 0.0);
+    std::fill(t.jrat.begin(), t.jrat.end(), 1.0);
+    std::fill(t.dpi.begin(), t.dpi.end(), mean(c.dpi));
+    std::fill(t.gammab.begin(), t.gammab.end(), 0.0);
+    std::fill(t.dpib.begin(), t.dpib.end(), mean(c.dpib));
+    return t;
+}
+
+double whitehead_bound(int nblade) { return 0.5 * (1.0 + std::sqrt(static_cast<double>(nblade))); }
+
+Amplification amplification(const std::vector<BladePeak>& peaks, double tuned_amp,
+                            double fref_hz)
+{
+    Amplification a;
+    for (std::size_t k = 0; k < peaks.size(); ++k)
+        if (k == 0 || peaks[k].amp > peaks[a.blade - 1].amp) a.blade = static_cast<int>(k) + 1;
+    a.af = peaks[a.blade - 1].amp / tuned_amp;
+    a.freq_hz = peaks[a.blade - 1].omega * fref_hz;
+    if (!std::isfinite(a.af)) throw NumericalFailure("forced response: AF not finite");
+    return a;
+}
+
+}  // namespace mistflut

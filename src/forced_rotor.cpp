@@ -1,0 +1,152 @@
+// The forced response of a case: its rotor, the tuned travelling wave, and the
+// systems of Monte Carlo samples (forced.hpp; docs/theory.md §8.3).
+#include "failure.hpp"
+#include "forced.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace mistflut {
+
+namespace {
+
+// The excited travelling wave of mode m: e[m N + k - 1] = exp(i k beta_EO).
+std::vector<cplx> wave(int nblade, int nmode, int m, int eo)
+{
+    std::vector<cplx> fshape(nmode, cplx(0.0, 0.0));
+    fshape[m] = 1.0;
+    return engine_order_force(nblade, eo, fshape);
+}
+
+// The M x M block of a block-circulant Z on the wave of engine order eo, and
+// whether Z maps the waves onto themselves to 1e-12 of its largest entry.
+bool wave_block(int nblade, int nmode, int eo, const std::vector<cplx>& z,
+                std::vector<cplx>& block)
+{
+    const std::size_t dim = static_cast<std::size_t>(nblade) * nmode;
+    double big = 0.0;
+    for (const cplx& v : z) big = std::max(big, std::abs(v));
+    block.assign(static_cast<std::size_t>(nmode) * nmode, cplx(0.0, 0.0));
+    const cplx e1 = wave(nblade, nmode, 0, eo)[0];  // exp(i beta_EO)
+    bool circulant = true;
+    for (int m = 0; m < nmode; ++m) {
+        const std::vector<cplx> e = wave(nblade, nmode, m, eo);
+        const std::vector<cplx> ze = compliance_times(z, e);
+        for (int n = 0; n < nmode; ++n) block[n * nmode + m] = ze[n * nblade] / e1;
+        const std::vector<cplx> unit = wave(nblade, nmode, 0, eo);
+        for (int n = 0; n < nmode; ++n)
+            for (int k = 0; k < nblade; ++k) {
+                const std::size_t at = static_cast<std::size_t>(n) * nblade + k;
+                if (std::abs(ze[at] - block[n * nmode + m] * unit[k]) > 1e-12 * big * nmode * nblade)
+                    circulant = false;
+            }
+        (void)dim;
+    }
+    return circulant;
+}
+
+}  // namespace
+
+TunedPeak tuned_peak(const Case& c, const CaseResult& base)
+{
+    const Case t = tuned_case(c);
+    const FlutterInput in = flutter_input(t, base.phases, base.support, 1.0);
+    const std::vector<cplx> z = assemble_z(in);
+    const std::vector<cplx> fshape = force_shape(c, in.nmode);
+    const std::vector<cplx> f = engine_order_force(c.nblade, c.eo, fshape);
+    const std::vector<cplx> g = compliance_times(in.abar, f);
+    TunedPeak tp;
+    std::vector<cplx> zr, ar;
+    // The load abar f is the wave times (abar_EO f_shape) when abar is circulant.
+    tp.travelling_wave = wave_block(c.nblade, in.nmode, c.eo, z, zr) &&
+                         wave_block(c.nblade, in.nmode, c.eo, in.abar, ar);
+    Case own = t;
+    own.frfrom_hz = own.frto_hz = 0.0;  // the tuned poles' own band
+    if (tp.travelling_wave) {
+        std::vector<cplx> gr(in.nmode);
+        for (int n = 0; n < in.nmode; ++n)
+            for (int m = 0; m < in.nmode; ++m) gr[n] += ar[n * in.nmode + m] * fshape[m];
+        tp.wave = modal_response(1, in.nmode, zr, gr, fshape);
+        const Band b = forced_band(own, tp.wave.lambda);
+        tp.peak = rotor_peaks(tp.wave, b.lo, b.hi)[0];
+        return tp;
+    }
+    tp.wave = modal_response(c.nblade, in.nmode, z, g, fshape);
+    const Band b = forced_band(own, tp.wave.lambda);
+    for (const BladePeak& p : rotor_peaks(tp.wave, b.lo, b.hi))
+        if (p.amp > tp.peak.amp) tp.peak = p;
+    return tp;
+}
+
+SampleSystem::SampleSystem(const Case& c, const CaseResult& base) : c_(c)
+{
+    // Z = abar (Mbar + A) with abar = D + S, D the diagonal blade compliance
+    // (what a sample changes) and S the support: Z = D (Mbar + A) + S (Mbar + A)
+    // and g = D f + S f, the parts with S formed once.
+    FlutterInput unit = flutter_input(c, base.phases, {}, 1.0);
+    nmode_ = unit.nmode;
+    dim_ = c.nblade * nmode_;
+    const std::size_t nn = static_cast<std::size_t>(dim_) * dim_;
+    std::fill(unit.abar.begin(), unit.abar.end(), cplx(0.0, 0.0));
+    for (int k = 0; k < dim_; ++k) unit.abar[static_cast<std::size_t>(k) * dim_ + k] = 1.0;
+    jpa_ = assemble_z(unit);
+    fshape_ = force_shape(c, nmode_);
+    f_ = engine_order_force(c.nblade, c.eo, fshape_);
+    support_part_.assign(nn, cplx(0.0, 0.0));
+    sf_.assign(dim_, cplx(0.0, 0.0));
+    if (!base.support.empty()) {
+        FlutterInput sup = unit;
+        sup.abar = support_on_twist(c, base.support);
+        support_part_ = assemble_z(sup);
+        sf_ = compliance_times(sup.abar, f_);
+    }
+}
+
+void SampleSystem::build(const std::vector<double>& gamma, std::vector<cplx>& z,
+                         std::vector<cplx>& g) const
+{
+    const std::vector<cplx> d = blade_compliance_diagonal(c_, gamma, 1.0);
+    z = support_part_;
+    g = sf_;
+    for (int j = 0; j < dim_; ++j) {
+        g[j] += d[j] * f_[j];
+        for (int k = 0; k < dim_; ++k) {
+            const std::size_t at = static_cast<std::size_t>(j) * dim_ + k;
+            z[at] += d[j] * jpa_[at];
+        }
+    }
+    for (const cplx& v : z)
+        if (!std::isfinite(v.real()) || !std::isfinite(v.imag()))
+            throw NumericalFailure("forced response: Z has a non-finite entry");
+}
+
+Amplification sample_amplification(const SampleSystem& s, const Case& c,
+                                   const std::vector<double>& gamma, double tuned_amp)
+{
+    std::vector<cplx> z, g;
+    s.build(gamma, z, g);
+    const ModalResponse r = modal_response(c.nblade, s.nmode(), z, g, s.fshape());
+    const Band b = forced_band(c, r.lambda);
+    return amplification(rotor_peaks(r, b.lo, b.hi), tuned_amp, c.fref_hz);
+}
+
+ForcedResult forced_response(const Case& c, const CaseResult& base)
+{
+    ForcedResult fr;
+    const FlutterInput in = flutter_input(c, base.phases, base.support, 1.0);
+    const std::vector<cplx> fshape = force_shape(c, in.nmode);
+    const std::vector<cplx> g =
+        compliance_times(in.abar, engine_order_force(c.nblade, c.eo, fshape));
+    fr.rotor = modal_response(c.nblade, in.nmode, assemble_z(in), g, fshape);
+    fr.band = forced_band(c, fr.rotor.lambda);
+    fr.peaks = rotor_peaks(fr.rotor, fr.band.lo, fr.band.hi);
+    fr.tuned = tuned_peak(c, base);
+    fr.amp = amplification(fr.peaks, fr.tuned.peak.amp, c.fref_hz);
+    for (int i = 0; i < c.nfrf; ++i)
+        fr.curve_hz.push_back(c.fref_hz *
+                              (fr.band.lo + (fr.band.hi - fr.band.lo) * i / (c.nfrf - 1)));
+    return fr;
+}
+
+}  // namespace mistflut

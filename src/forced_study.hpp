@@ -1,0 +1,66 @@
+// The forced-response study of a case (IFORCE = 1; docs/theory.md §8.3): the
+// deck's own blades, the amplification factor of every Monte Carlo sample
+// (NMC > 0, the flutter Monte Carlo's random streams) and the worst-case
+// mistuning search (IWORST = 1). Results do not depend on the thread count.
+#pragma once
+
+#include "forced.hpp"
+#include "studies.hpp"
+
+#include <vector>
+
+namespace mistflut {
+
+// Percentile q of ascending values (studies.hpp percentile()) with its 95 %
+// distribution-free interval [x_(r), x_(s)] between order statistics, ranks
+// r = ceil(n q - z sqrt(n q (1 - q))), s = ceil(n q + z sqrt(n q (1 - q)))
+// clamped to 1..n (the normal approximation to the binomial count below the
+// percentile).
+struct PercentileEstimate {
+    double q = 0.0, value = 0.0;
+    Interval interval;
+};
+PercentileEstimate percentile_estimate(const std::vector<double>& ascending, double q);
+
+struct ForcedMonteCarlo {
+    std::vector<Amplification> samples;  // sample 1..NMC
+    double mean = 0.0, stddev = 0.0;
+    std::vector<PercentileEstimate> percentiles;  // 50, 95, 99 %
+    int largest = 0;                              // 1-based sample of the largest AF
+    long long exceeding = 0;                      // samples with AF > AFLIM
+    double exceed_probability = 0.0;
+    Interval exceed_interval;  // 95 % Wilson interval
+};
+
+struct WorstCase {
+    std::vector<double> deviation;  // w_k/w0 - 1, each within +-SIGMAF
+    Amplification amp;
+    int evaluations = 0;  // AF evaluations of the search
+    int start = 0;        // which start won: 0 alternating, 1.. seeded/Monte Carlo
+};
+
+struct ForcedStudy {
+    ForcedResult deck;
+    bool have_monte_carlo = false;
+    ForcedMonteCarlo monte_carlo;
+    bool have_worst = false;
+    WorstCase worst;
+};
+
+// AF of every Monte Carlo sample of c (gamma_k = (1 + SIGMAF z_k)^2 - 1 from
+// sample_normals(ISEED, s, N), as the flutter Monte Carlo) and its statistics.
+ForcedMonteCarlo forced_monte_carlo(const Case& c, const CaseResult& base, double tuned_amp,
+                                    int nthreads);
+
+// The worst-case search of docs/theory.md §8.3: starts (the alternating
+// pattern, two seeded random patterns, the three worst Monte Carlo samples
+// clipped to the bounds), then from the best of them a compass search:
+// all 2N moves eps_k +- h evaluated (in parallel), the best improving one
+// taken, h halved when none improves, from h = SIGMAF/2 down to SIGMAF/256.
+WorstCase worst_case(const Case& c, const CaseResult& base, double tuned_amp,
+                     const ForcedMonteCarlo* mc, int nthreads);
+
+// All of it for a case with IFORCE = 1.
+ForcedStudy forced_study(const Case& c, const CaseResult& base, int nthreads);
+
+}  // namespace mistflut

@@ -1,0 +1,175 @@
+// FORCED RESPONSE listing sections and tables (listing_forced.hpp).
+#include "listing_forced.hpp"
+
+#include "failure.hpp"
+#include "listing.hpp"
+#include "tables.hpp"
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+
+namespace mistflut {
+
+namespace {
+
+std::string format(const char* f, ...)
+{
+    char buffer[512];
+    va_list args;
+    va_start(args, f);
+    const int n = std::vsnprintf(buffer, sizeof buffer, f, args);
+    va_end(args);
+    return std::string(buffer, n < 0 ? 0 : std::min<int>(n, sizeof buffer - 1));
+}
+
+std::string heading(const std::string& title)
+{
+    return "\n " + title + "\n " + std::string(title.size(), '-') + "\n";
+}
+
+std::string ff(double v, int w, int d)
+{
+    if (!std::isfinite(v)) throw NumericalFailure("listing: a forced-response value is not finite");
+    return fortran_f(v, w, d);
+}
+
+std::string fe(double v, int w, int d)
+{
+    if (!std::isfinite(v)) throw NumericalFailure("listing: a forced-response value is not finite");
+    return fortran_e(v, w, d);
+}
+
+std::string shape_text(const Case& c, const std::vector<cplx>& fshape)
+{
+    const char* names = c.iblade == 1 ? "FEXCA" : c.iblade == 2 ? "(FEXCH, FEXCA)" : "FEXCM";
+    std::string s = std::string("  FORCE SHAPE ") + names + " =";
+    for (const cplx& f : fshape) s += " (" + ff(f.real(), 10, 6) + "," + ff(f.imag(), 10, 6) + ")";
+    return s + "\n";
+}
+
+std::string deck_section(const Case& c, const ForcedResult& r)
+{
+    std::string s = heading("FORCED RESPONSE");
+    const double beta = 360.0 * c.eo / c.nblade;
+    s += format("  ENGINE ORDER EO = %d, BLADE K FORCED WITH EXP(I K BETA_EO), BETA_EO = %s DEG\n",
+                c.eo, ff(beta, 11, 6).c_str());
+    s += shape_text(c, r.rotor.fshape);
+    s += "  (I - OMEGA^2 Z) Y = ABAR F WITH THE EIGENPROBLEM'S Z (REPORT FORM), FROM ONE\n"
+         "  EIGEN-DECOMPOSITION (LEFT AND RIGHT VECTORS); AMPLITUDE |Y_K| PER UNIT FORCE / K0\n";
+    s += format("  BAND %s HZ TO %s HZ (%s); PEAKS LOCATED TO 1E-8 RELATIVE, NOT SAMPLED\n",
+                ff(r.band.lo * c.fref_hz, 12, 4).c_str(), ff(r.band.hi * c.fref_hz, 12, 4).c_str(),
+                c.frfrom_hz > 0.0 || c.frto_hz > 0.0 ? "FRFROM, FRTO" : "ALL POLES -5 % TO +5 %");
+    s += "   BLADE   PEAK AMPLITUDE    FREQUENCY HZ   PHASE DEG   PEAK/TUNED\n";
+    const double tuned = r.tuned.peak.amp;
+    for (int k = 0; k < c.nblade; ++k) {
+        const BladePeak& p = r.peaks[k];
+        s += format("  %6d   %s  %s  %s   %s\n", k + 1, fe(p.amp, 14, 6).c_str(),
+                    ff(p.omega * c.fref_hz, 14, 6).c_str(),
+                    ff(blade_phase_deg(r.rotor, k, p.omega), 10, 3).c_str(),
+                    ff(p.amp / tuned, 10, 6).c_str());
+    }
+    s += format("  TUNED (EVERY BLADE THE REFERENCE BLADE, %s): PEAK %s AT %s HZ\n",
+                r.tuned.travelling_wave ? "THE EXCITED TRAVELLING WAVE" : "WHOLE ROTOR",
+                fe(tuned, 14, 6).c_str(), ff(r.tuned.peak.omega * c.fref_hz, 14, 6).c_str());
+    s += format("  AMPLIFICATION FACTOR AF = LARGEST BLADE PEAK / TUNED PEAK = %s (BLADE %d AT %s HZ)\n",
+                ff(r.amp.af, 10, 6).c_str(), r.amp.blade, ff(r.amp.freq_hz, 14, 6).c_str());
+    const double bound = whitehead_bound(c.nblade);
+    s += format("  WHITEHEAD'S BOUND (1 + SQRT N)/2 = %s, AF / BOUND = %s\n",
+                ff(bound, 10, 6).c_str(), ff(r.amp.af / bound, 8, 4).c_str());
+    return s;
+}
+
+std::string monte_carlo_section(const Case& c, const ForcedMonteCarlo& m)
+{
+    std::string s = heading("FORCED RESPONSE MONTE CARLO");
+    s += format("  NMC = %d SAMPLES, SIGMAF = %s, ISEED = %lld (THE STREAMS OF THE MONTE CARLO"
+                " MISTUNING)\n",
+                c.nmc, ff(c.sigmaf, 10, 6).c_str(), c.iseed);
+    s += format("  AMPLIFICATION FACTOR: MEAN %s   STD DEV %s\n", ff(m.mean, 10, 6).c_str(),
+                ff(m.stddev, 10, 6).c_str());
+    for (const PercentileEstimate& p : m.percentiles)
+        s += format("    PERCENTILE %2d: %s   95 %% INTERVAL %s TO %s (ORDER STATISTICS)\n",
+                    static_cast<int>(std::lround(100 * p.q)), ff(p.value, 10, 6).c_str(),
+                    ff(p.interval.lower, 10, 6).c_str(), ff(p.interval.upper, 10, 6).c_str());
+    const Amplification& big = m.samples[m.largest - 1];
+    s += format("    LARGEST %s (SAMPLE %d, BLADE %d AT %s HZ), AF / BOUND = %s\n",
+                ff(big.af, 10, 6).c_str(), m.largest, big.blade, ff(big.freq_hz, 14, 6).c_str(),
+                ff(big.af / whitehead_bound(c.nblade), 8, 4).c_str());
+    s += format("  PROBABILITY OF AF > AFLIM = %s: %lld OF %d SAMPLES = %s, 95 %% WILSON SCORE"
+                " INTERVAL %s TO %s\n",
+                ff(c.aflim, 8, 4).c_str(), m.exceeding, c.nmc,
+                ff(m.exceed_probability, 6, 4).c_str(), fe(m.exceed_interval.lower, 10, 3).c_str(),
+                fe(m.exceed_interval.upper, 10, 3).c_str());
+    return s;
+}
+
+std::string worst_section(const Case& c, const WorstCase& w)
+{
+    static const char* const start_names[] = {"ALTERNATING", "SEEDED RANDOM 1", "SEEDED RANDOM 2",
+                                              "MONTE CARLO WORST", "MONTE CARLO 2ND",
+                                              "MONTE CARLO 3RD"};
+    std::string s = heading("WORST-CASE MISTUNING (IWORST)");
+    s += format("  MAXIMUM AF OVER |W_K/W0 - 1| <= SIGMAF = %s: COMPASS SEARCH FROM THE %s START,"
+                " %d EVALUATIONS\n",
+                ff(c.sigmaf, 10, 6).c_str(), start_names[w.start], w.evaluations);
+    const double bound = whitehead_bound(c.nblade);
+    s += format("  AF = %s (BLADE %d AT %s HZ), AF / BOUND = %s\n", ff(w.amp.af, 10, 6).c_str(),
+                w.amp.blade, ff(w.amp.freq_hz, 14, 6).c_str(), ff(w.amp.af / bound, 8, 4).c_str());
+    s += "  PATTERN W_K/W0 - 1:\n";
+    for (int k = 0; k < c.nblade; ++k)
+        s += format("%s%4d %s", k % 6 == 0 ? "  " : "   ", k + 1,
+                    ff(w.deviation[k], 10, 6).c_str()) +
+            (k % 6 == 5 || k + 1 == c.nblade ? "\n" : "");
+    return s;
+}
+
+std::string num(double v)
+{
+    if (!std::isfinite(v)) throw NumericalFailure("tables: a value is not finite");
+    if (v == 0.0) v = 0.0;
+    char b[40];
+    std::snprintf(b, sizeof b, "%.10g", v);
+    return b;
+}
+
+}  // namespace
+
+std::string forced_listing(const Case& c, const ForcedStudy& st)
+{
+    std::string s = deck_section(c, st.deck);
+    if (st.have_monte_carlo) s += monte_carlo_section(c, st.monte_carlo);
+    if (st.have_worst) s += worst_section(c, st.worst);
+    return s;
+}
+
+std::map<std::string, std::string> forced_tables(const Case& c, const ForcedStudy& st)
+{
+    std::map<std::string, std::string> files;
+    const std::string pre = case_file_prefix(c.number);
+    const ForcedResult& r = st.deck;
+    std::string& s = files[pre + "forced.csv"];
+    s = "freq_hz,blade,amp,phase_deg\n";
+    for (int k = 0; k <= c.nblade; ++k) {
+        const ModalResponse& m = k == 0 ? r.tuned.wave : r.rotor;
+        const int blade = k == 0 ? 0 : k - 1;
+        for (double f : r.curve_hz) {
+            const double omega = f / c.fref_hz;
+            s += num(f) + "," + std::to_string(k) + "," + num(blade_amplitude(m, blade, omega)) +
+                "," + num(blade_phase_deg(m, blade, omega)) + "\n";
+        }
+    }
+    std::string& a = files[pre + "amplification.csv"];
+    a = "sample,af,blade,freq_hz\n";
+    auto row = [&](int i, const Amplification& x) {
+        a += std::to_string(i) + "," + num(x.af) + "," + std::to_string(x.blade) + "," +
+            num(x.freq_hz) + "\n";
+    };
+    row(0, r.amp);
+    if (st.have_monte_carlo)
+        for (std::size_t i = 0; i < st.monte_carlo.samples.size(); ++i)
+            row(static_cast<int>(i) + 1, st.monte_carlo.samples[i]);
+    return files;
+}
+
+}  // namespace mistflut
