@@ -160,14 +160,30 @@ std::vector<double> peak_grid(const ModalResponse& r, double lo, double hi)
     return x;
 }
 
-// The maximum of |y_k| in [a, b] around a sampled local maximum: golden
-// section to 1e-7 relative, then bisection on the slope's sign.
+// The maximum of |y_k| in [a, b] around a sampled local maximum. When the
+// slope d|y_k|^2/dOmega is positive at a and negative at b, bisection on its
+// sign to 1e-12 relative (it converges to a sign change from + to -, a local
+// maximum); otherwise golden section to 1e-9 relative, then the better of it
+// and the ends (a maximum at an end of the band).
 BladePeak refine_peak(const ModalResponse& r, int k, double a, double b)
 {
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    double fa = 0.0, sa = 0.0, fb = 0.0, sb = 0.0;
+    amplitude2_and_slope(r, k, a, fa, sa);
+    amplitude2_and_slope(r, k, b, fb, sb);
+    if (sa > 0.0 && sb < 0.0) {
+        while (b - a > 1e-12 * b) {
+            const double mid = 0.5 * (a + b);
+            double fm = 0.0, sm = 0.0;
+            amplitude2_and_slope(r, k, mid, fm, sm);
+            (sm > 0.0 ? a : b) = mid;
+        }
+        const double x = 0.5 * (a + b);
+        return BladePeak{x, std::sqrt(amplitude2(r, k, x))};
+    }
+    const double lo = a, hi = b, g = 0.5 * (std::sqrt(5.0) - 1.0);
     double x1 = b - g * (b - a), x2 = a + g * (b - a);
     double f1 = amplitude2(r, k, x1), f2 = amplitude2(r, k, x2);
-    while (b - a > 1e-7 * b) {
+    while (b - a > 1e-9 * b) {
         if (f1 >= f2) {
             b = x2;
             x2 = x1;
@@ -182,21 +198,8 @@ BladePeak refine_peak(const ModalResponse& r, int k, double a, double b)
             f2 = amplitude2(r, k, x2);
         }
     }
-    double fa = 0.0, sa = 0.0, fb = 0.0, sb = 0.0;
-    amplitude2_and_slope(r, k, a, fa, sa);
-    amplitude2_and_slope(r, k, b, fb, sb);
-    double x = f1 >= f2 ? x1 : x2;
-    if (sa > 0.0 && sb < 0.0) {
-        for (int it = 0; it < 200 && b - a > 1e-14 * b; ++it) {
-            const double mid = 0.5 * (a + b);
-            double fm = 0.0, sm = 0.0;
-            amplitude2_and_slope(r, k, mid, fm, sm);
-            (sm > 0.0 ? a : b) = mid;
-        }
-        x = 0.5 * (a + b);
-    } else if (fa > std::max(f1, f2) || fb > std::max(f1, f2)) {
-        x = fa >= fb ? a : b;  // the maximum is at an end of the band
-    }
+    double x = f1 >= f2 ? x1 : x2, fx = std::max(f1, f2);
+    if (fa > fx || fb > fx) x = fa >= fb ? lo : hi;  // the maximum is at an end
     return BladePeak{x, std::sqrt(amplitude2(r, k, x))};
 }
 

@@ -49,9 +49,9 @@ struct BladePeak {
 // Every blade's largest amplitude in [lo, hi] (frequency ratios), located:
 // the curves are sampled at the poles Re sqrt(1 + p_j), their half-power
 // points, midpoints and 32 uniform points; each local maximum of the samples
-// within a factor 4 of the largest is refined by golden section to 1e-7 and
-// then by bisection on the sign of d|y_k|^2/dOmega (analytic) to 1e-14
-// relative. peaks[k] for blade k.
+// within a factor 4 of the largest is refined between its neighbours: by
+// bisection on the sign of d|y_k|^2/dOmega (analytic) to 1e-12 relative when
+// the slope changes sign there, else by golden section. peaks[k] for blade k.
 std::vector<BladePeak> rotor_peaks(const ModalResponse& r, double lo, double hi);
 
 // The force shape of a case's blade model: IBLADE = 1 (FEXCA); IBLADE = 2

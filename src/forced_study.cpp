@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <cstdio>
 #include <string>
 
 namespace mistflut {
@@ -16,6 +17,7 @@ namespace mistflut {
 namespace {
 
 constexpr double z95 = 1.959963984540054;
+constexpr int max_moves = 300;  // compass-search steps of the worst-case search
 
 // gamma_k = (1 + eps_k)^2 - 1; throws NumericalFailure for 1 + eps_k <= 0.
 std::vector<double> gamma_of(const std::vector<double>& eps, const std::string& what)
@@ -149,7 +151,7 @@ WorstCase worst_case(const Case& c, const CaseResult& base, double tuned_amp,
     w.start = static_cast<int>(std::max_element(af0.begin(), af0.end()) - af0.begin());
     std::vector<double> eps = first[w.start];
     double best = af0[w.start];
-    for (double h = 0.5 * c.sigmaf; h >= c.sigmaf / 256.0;) {
+    for (double h = 0.5 * c.sigmaf; h >= c.sigmaf * 1e-4 && w.evaluations < max_moves * (2 * n + 1);) {
         std::vector<std::vector<double>> moves;
         for (int k = 0; k < n; ++k)
             for (double sgn : {1.0, -1.0}) {
@@ -157,12 +159,35 @@ WorstCase worst_case(const Case& c, const CaseResult& base, double tuned_amp,
                 e[k] = std::max(-c.sigmaf, std::min(c.sigmaf, e[k] + sgn * h));
                 moves.push_back(e);
             }
-        const std::vector<double> af = evaluate(sys, c, moves, tuned_amp, nthreads);
+        std::vector<double> af = evaluate(sys, c, moves, tuned_amp, nthreads);
         w.evaluations += static_cast<int>(moves.size());
+        // Every coordinate's better improving move at once, as one more candidate.
+        std::vector<double> joint = eps;
+        for (int k = 0; k < n; ++k) {
+            const int i = af[2 * k] >= af[2 * k + 1] ? 2 * k : 2 * k + 1;
+            if (af[i] > best) joint[k] = moves[i][k];
+        }
+        moves.push_back(joint);
+        af.push_back(evaluate(sys, c, {joint}, tuned_amp, 1)[0]);
+        ++w.evaluations;
         const std::size_t i = std::max_element(af.begin(), af.end()) - af.begin();
         if (af[i] > best * (1.0 + 1e-12)) {
+            // Along the move while it improves, doubling (ridges need long steps).
+            std::vector<double> d(n);
+            for (int k = 0; k < n; ++k) d[k] = moves[i][k] - eps[k];
             best = af[i];
             eps = moves[i];
+            for (double stretch = 1.0; stretch < 64.0; stretch *= 2.0) {
+                std::vector<double> e = eps;
+                for (int k = 0; k < n; ++k)
+                    e[k] = std::max(-c.sigmaf, std::min(c.sigmaf, e[k] + stretch * d[k]));
+                const double a = evaluate(sys, c, {e}, tuned_amp, 1)[0];
+                ++w.evaluations;
+                if (!(a > best * (1.0 + 1e-12))) break;
+                best = a;
+                eps = e;
+            }
+            h = std::min(2.0 * h, 0.5 * c.sigmaf);
         } else {
             h *= 0.5;
         }

@@ -54,9 +54,12 @@ ForcedMonteCarlo forced_monte_carlo(const Case& c, const CaseResult& base, doubl
 
 // The worst-case search of docs/theory.md §8.3: starts (the alternating
 // pattern, two seeded random patterns, the three worst Monte Carlo samples
-// clipped to the bounds), then from the best of them a compass search:
-// all 2N moves eps_k +- h evaluated (in parallel), the best improving one
-// taken, h halved when none improves, from h = SIGMAF/2 down to SIGMAF/256.
+// clipped to the bounds), then from the best of them a compass search on
+// eps_k = w_k/w0 - 1 in [-SIGMAF, SIGMAF]: the 2N moves eps_k +- h (evaluated
+// in parallel) and the joint move of every coordinate's better improving one;
+// the best is taken if it improves, then repeated with doubling length while
+// it improves, and h doubles (at most SIGMAF/2); else h halves. From h =
+// SIGMAF/2 down to 1e-4 SIGMAF, at most 300 steps.
 WorstCase worst_case(const Case& c, const CaseResult& base, double tuned_amp,
                      const ForcedMonteCarlo* mc, int nthreads);
 
