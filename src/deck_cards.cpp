@@ -44,7 +44,7 @@ private:
     std::map<int, std::string> card_at_;  // line (from 1) -> "cascade card"
     std::vector<nml::Warning> warnings_;
     CaseInput* in_ = nullptr;
-    int n_ = 0, iaero_ = 1, imech_ = 0, iblade_ = 1, ipk_ = 0;
+    int n_ = 0, iaero_ = 1, imech_ = 0, iblade_ = 1, ipk_ = 0, iforce_ = 0;
     bool ifreq_ = false;
     long long nkcard_ = 0, nacard_ = 0;
 
@@ -56,6 +56,7 @@ private:
     void read_fixed_cards();
     void read_bending_card();
     void read_pk_card();
+    void read_forced_cards();
     void read_blade_cards();
     void read_coefficient_cards();
     void read_asup_cards();
@@ -182,13 +183,15 @@ void CardReader::read_fixed_cards()
     const auto ri = read("(7F10.0)", "ring card");
     const char* ring[] = {"EIRING", "RRING", "RGYR", "RMASS", "KSUPP", "KBLADE", "FRING"};
     for (int i = 0; i < 7; ++i) take(ring[i], ri[i]);
-    const auto st = read("(A10,2F10.0,I10,F10.0,2I10)", "study card");
+    const auto st = read("(A10,2F10.0,I10,F10.0,2I10,I2)", "study card");
     if (st[0].s.find_first_not_of(' ') == std::string::npos)
         in_->absent_at["SWEEP"] = st[0].pos;
     else
         take("SWEEP", st[0]);
     const char* study[] = {"SWEEP", "SWFROM", "SWTO", "NSWEEP", "SIGMAF", "NMC", "ISEED"};
     for (int i = 1; i < 7; ++i) take(study[i], st[i]);
+    take("IFORCE", st[7]);
+    iforce_ = st[7].blank ? 0 : static_cast<int>(st[7].i);
 }
 
 // IBLADE = 2: the bending card (3F10.0): FBEND, XALPHA, RALPHA.
@@ -206,6 +209,19 @@ void CardReader::read_pk_card()
     if (ipk_ != 1) return;
     const auto pc = read("(I5)", "p-k card");
     take("NPK", pc[0]);
+}
+
+// IFORCE = 1: the forced card (3I5, 3F10.0): EO, NFRF, IWORST, FRFROM,
+// FRTO, AFLIM; then the force-shape card (4F15.0): FEXCH, FEXCA (re, im).
+void CardReader::read_forced_cards()
+{
+    if (iforce_ != 1) return;
+    const auto fc = read("(3I5,3F10.0)", "forced card");
+    const char* names[] = {"EO", "NFRF", "IWORST", "FRFROM", "FRTO", "AFLIM"};
+    for (int i = 0; i < 6; ++i) take(names[i], fc[i]);
+    const auto sc = read("(4F15.0)", "force-shape card");
+    take_complex("FEXCH", sc[0], sc[1], 0);
+    take_complex("FEXCA", sc[2], sc[3], 0);
 }
 
 // Blade cards (I5, 5F10.0): K, GAMMA(K) or FBLADE(K), DPI(K), JRAT(K), and
@@ -317,6 +333,7 @@ void CardReader::read_all(CaseInput& in)
     read_fixed_cards();
     read_bending_card();
     read_pk_card();
+    read_forced_cards();
     read_blade_cards();
     read_coefficient_cards();
     read_asup_cards();

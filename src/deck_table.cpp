@@ -185,7 +185,7 @@ const std::vector<DeckVariable> table = {
     {"NFRF", Type::Integer, 0, 400, nullptr, closed(2, 100000), false, "",
      "IFORCE=1: points of the response curves (peaks are located exactly)"},
     {"IWORST", Type::Integer, 0, 0, nullptr, closed(0, 1), false, "",
-     "IFORCE=1: 1 search the mistuning pattern (each |w_k/w0 - 1| <= SIGMAF) of largest AF"},
+     "IFORCE=1: 1 search the mistuning pattern (each abs(w_k/w0 - 1) <= SIGMAF) of largest AF"},
     {"AFLIM", Type::Real, 0, 1.5, nullptr, positive, false, "",
      "IFORCE=1, NMC>0: amplification factor whose probability of being exceeded is listed"},
 };

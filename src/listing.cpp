@@ -159,6 +159,7 @@ static std::string input_echo(const Case& c)
     iv("NSWEEP", c.nsweep, row("NSWEEP").meaning);
     iv("ITERF", c.iterf, row("ITERF").meaning);
     s += pk_echo(c);
+    s += forced_echo(c);
     return s;
 }
 

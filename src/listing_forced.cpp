@@ -135,6 +135,30 @@ std::string num(double v)
 
 }  // namespace
 
+std::string forced_echo(const Case& c)
+{
+    if (c.iforce != 1) return "";
+    std::string s;
+    auto line = [&](const char* name, const std::string& value) {
+        const DeckVariable& v = *find_deck_variable(name);
+        s += format("  %-8s %s %-8s %s\n", name, value.c_str(), v.unit, v.meaning);
+    };
+    auto iv = [&](const char* name, long long v) { line(name, format("%14lld", v)); };
+    auto cv = [&](const char* name, cplx z) {
+        line(name, "(" + fe(z.real(), 13, 6) + "," + fe(z.imag(), 13, 6) + ")");
+    };
+    iv("IFORCE", c.iforce);
+    iv("EO", c.eo);
+    if (c.iblade == 2) cv("FEXCH", c.fexch);
+    if (c.iblade <= 2) cv("FEXCA", c.fexca);
+    if (c.frfrom_hz > 0.0) line("FRFROM", fe(c.frfrom_hz, 14, 6));
+    if (c.frto_hz > 0.0) line("FRTO", fe(c.frto_hz, 14, 6));
+    iv("NFRF", c.nfrf);
+    iv("IWORST", c.iworst);
+    if (c.nmc > 0) line("AFLIM", fe(c.aflim, 14, 6));
+    return s;
+}
+
 std::string forced_listing(const Case& c, const ForcedStudy& st)
 {
     std::string s = deck_section(c, st.deck);

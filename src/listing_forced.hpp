@@ -10,6 +10,9 @@
 
 namespace mistflut {
 
+// The INPUT echo lines of the forced-response variables ("" when IFORCE = 0).
+std::string forced_echo(const Case& c);
+
 // FORCED RESPONSE (per blade: peak amplitude, frequency, phase; tuned peak;
 // AF; Whitehead's bound), then its Monte Carlo and worst-case sections as
 // asked. Throws NumericalFailure on a value that is not finite.
