@@ -16,6 +16,7 @@
 //                      backward waves apart (Figs. 5, 15, 19)
 //   ring_freq          ring frequencies (eq. 6) against harmonic, FRING marked
 //   sweep, montecarlo  the studies (study_plot_scripts)
+//   forced, amplification  the forced response (forced_plots.hpp)
 // Each script runs by hand in DIR: gnuplot caseNN_<what>.gp. With the gnuplot
 // variable mf_check defined (gnuplot -e mf_check=1 ...) it also writes
 // caseNN_<what>.check, "name value" lines: the number of records and the

@@ -1,6 +1,7 @@
 // Pictures of the studies (plots.hpp study_plot_scripts): the sweep with its
 // flutter boundaries, labelled so that none overlaps (plot_labels.hpp), and
 // the Monte Carlo histogram. Same script conventions as plots.cpp.
+#include "forced_plots.hpp"
 #include "plot_labels.hpp"
 #include "plots.hpp"
 #include "plots_detail.hpp"
@@ -156,6 +157,7 @@ std::map<std::string, std::string> study_plot_scripts(const Case& c, const Studi
         v["TUNED"] = number(st.monte_carlo.tuned.min_damping);
         add("montecarlo", "Monte Carlo histogram of the least damping", montecarlo_plot);
     }
+    if (st.forced) scripts.merge(forced_plot_scripts(c, *st.forced));
     return scripts;
 }
 }  // namespace mistflut

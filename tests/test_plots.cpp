@@ -596,17 +596,21 @@ TEST(Plots, EveryReferenceCasePictureFromTheBinary)
         {"ring_freq", "ring", "freq_hz", "sum_freq"},
         {"sweep", "sweep", "min_damping", "sum_damping"},
         {"montecarlo", "montecarlo", "min_damping", "sum_damping"},
+        {"forced", "forced", "amp", "sum_amp"},
+        {"amplification", "amplification", "af", "sum_af"},
     };
     // Pictures per deck, from the data its cases have (plots.hpp): fig01
     // (IAERO 0, IVEC 0, ring) locus + ring; fig02 case 1 all six aerodynamic
     // and modal ones, case 2 (IAERO 0, IVEC 0) the locus; fig09 six; fig17
     // six + ring; study_tp125: three IVEC 0 cases of four each, + sweep,
-    // + Monte Carlo, + ring.
+    // + Monte Carlo, + ring; forced_tp125 fig09's six + Monte Carlo + forced
+    // response + amplification histogram.
     const std::vector<std::pair<std::string, int>> decks = {{"fig01_ring12", 2},
                                                             {"fig02_table1", 7},
                                                             {"fig09_tp125", 6},
                                                             {"fig17_tp125_ring", 7},
-                                                            {"study_tp125", 15}};
+                                                            {"study_tp125", 15},
+                                                            {"forced_tp125", 9}};
     for (const auto& d : decks) {
         const std::string dir = fresh_dir("reference_" + d.first);
         const std::string deck = std::string(MF_SOURCE_DIR) + "/reference_cases/" + d.first +
