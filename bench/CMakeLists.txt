@@ -7,3 +7,6 @@ target_link_libraries(bench_flutter PRIVATE mf_flutter benchmark::benchmark)
 
 add_executable(bench_studies bench_studies.cpp)
 target_link_libraries(bench_studies PRIVATE mf_run benchmark::benchmark)
+
+add_executable(bench_forced bench_forced.cpp)
+target_link_libraries(bench_forced PRIVATE mf_run benchmark::benchmark)

@@ -15,6 +15,24 @@ namespace {
 
 bool finite(cplx v) { return std::isfinite(v.real()) && std::isfinite(v.imag()); }
 
+// y += b d in real arithmetic (std::complex's operator* calls the C99
+// Annex G routine for infinities and NaNs, several times slower; the values
+// here are finite, checked where they are made).
+inline void mac(cplx& y, cplx b, cplx d)
+{
+    y = cplx(y.real() + b.real() * d.real() - b.imag() * d.imag(),
+             y.imag() + b.real() * d.imag() + b.imag() * d.real());
+}
+
+// 1/(1 - x lambda) as conj(t)/|t|^2 (t never zero or huge here: Im lambda != 0
+// near a real x, and the compiler's general division guards against both).
+cplx pole_factor(double x, cplx lambda)
+{
+    const double re = 1.0 - x * lambda.real(), im = -x * lambda.imag();
+    const double n = re * re + im * im;
+    return cplx(re / n, -im / n);
+}
+
 // zgeev with left and right vectors of a row-major D x D matrix; vl, vr
 // column-major (vector j at j D).
 void eigen_left_right(int n, const std::vector<cplx>& a_rowmajor, std::vector<cplx>& values,
@@ -111,7 +129,7 @@ std::vector<cplx> modal_coefficients(int n, const std::vector<cplx>& values,
 std::vector<cplx> resolvent(const ModalResponse& r, double omega)
 {
     std::vector<cplx> d(r.lambda.size());
-    for (std::size_t j = 0; j < d.size(); ++j) d[j] = 1.0 / (1.0 - omega * omega * r.lambda[j]);
+    for (std::size_t j = 0; j < d.size(); ++j) d[j] = pole_factor(omega * omega, r.lambda[j]);
     return d;
 }
 
@@ -125,9 +143,12 @@ void amplitude2_and_slope(const ModalResponse& r, int k, double omega, double& a
         const cplx* b = &r.b[(static_cast<std::size_t>(k) * r.nmode + m) * dim];
         cplx y(0.0, 0.0), dy(0.0, 0.0);
         for (std::size_t j = 0; j < dim; ++j) {
-            const cplx d = 1.0 / (1.0 - omega * omega * r.lambda[j]);
-            y += b[j] * d;
-            dy += b[j] * (2.0 * omega * r.lambda[j]) * d * d;
+            const cplx d = pole_factor(omega * omega, r.lambda[j]);
+            cplx bd(0.0, 0.0), dd(0.0, 0.0);
+            mac(y, b[j], d);
+            mac(bd, b[j], d);  // b_j d_j, then times 2 Omega lambda_j d_j
+            mac(dd, 2.0 * omega * r.lambda[j], d);
+            mac(dy, bd, dd);
         }
         a2 += std::norm(y);
         slope += 2.0 * (std::conj(y) * dy).real();
@@ -145,7 +166,7 @@ double amplitude2(const ModalResponse& r, int k, double omega)
 std::vector<double> peak_grid(const ModalResponse& r, double lo, double hi)
 {
     std::vector<double> x;
-    for (int i = 0; i <= 32; ++i) x.push_back(lo + (hi - lo) * i / 32.0);
+    for (int i = 0; i <= 24; ++i) x.push_back(lo + (hi - lo) * i / 24.0);
     for (const cplx& l : r.lambda) {
         const cplx pole = std::sqrt(1.0 / l);  // Omega of the pole, Re > 0
         const double w = std::fabs(pole.real()), half = std::fabs(pole.imag());
@@ -154,16 +175,13 @@ std::vector<double> peak_grid(const ModalResponse& r, double lo, double hi)
     }
     std::sort(x.begin(), x.end());
     x.erase(std::unique(x.begin(), x.end()), x.end());
-    const std::size_t n = x.size();
-    for (std::size_t i = 0; i + 1 < n; ++i) x.push_back(0.5 * (x[i] + x[i + 1]));
-    std::sort(x.begin(), x.end());
     return x;
 }
 
 // The maximum of |y_k| in [a, b] around a sampled local maximum. When the
-// slope d|y_k|^2/dOmega is positive at a and negative at b, bisection on its
-// sign to 1e-12 relative (it converges to a sign change from + to -, a local
-// maximum); otherwise golden section to 1e-9 relative, then the better of it
+// slope d|y_k|^2/dOmega is positive at a and negative at b, regula falsi
+// (Illinois) on it to 1e-12 relative (it converges to a sign change from + to
+// -, a local maximum); otherwise golden section to 1e-9 relative, then the better of it
 // and the ends (a maximum at an end of the band).
 BladePeak refine_peak(const ModalResponse& r, int k, double a, double b)
 {
@@ -171,11 +189,26 @@ BladePeak refine_peak(const ModalResponse& r, int k, double a, double b)
     amplitude2_and_slope(r, k, a, fa, sa);
     amplitude2_and_slope(r, k, b, fb, sb);
     if (sa > 0.0 && sb < 0.0) {
-        while (b - a > 1e-12 * b) {
-            const double mid = 0.5 * (a + b);
-            double fm = 0.0, sm = 0.0;
-            amplitude2_and_slope(r, k, mid, fm, sm);
-            (sm > 0.0 ? a : b) = mid;
+        // Illinois (regula falsi halving the retained end's slope): superlinear,
+        // and the bracket [a, b] keeps slope + at a, - at b throughout.
+        int side = 0;
+        for (int it = 0; it < 200 && b - a > 1e-12 * b; ++it) {
+            double x = b - sb * (b - a) / (sb - sa);
+            if (!(x > a && x < b)) x = 0.5 * (a + b);
+            double fx = 0.0, sx = 0.0;
+            amplitude2_and_slope(r, k, x, fx, sx);
+            if (sx == 0.0) return BladePeak{x, std::sqrt(fx)};
+            if (sx > 0.0) {
+                a = x;
+                sa = sx;
+                if (side == 1) sb *= 0.5;
+                side = 1;
+            } else {
+                b = x;
+                sb = sx;
+                if (side == -1) sa *= 0.5;
+                side = -1;
+            }
         }
         const double x = 0.5 * (a + b);
         return BladePeak{x, std::sqrt(amplitude2(r, k, x))};
@@ -236,7 +269,7 @@ std::vector<cplx> blade_response(const ModalResponse& r, int k, double omega)
     std::vector<cplx> y(r.nmode);
     for (int m = 0; m < r.nmode; ++m) {
         const cplx* b = &r.b[(static_cast<std::size_t>(k) * r.nmode + m) * d.size()];
-        for (std::size_t j = 0; j < d.size(); ++j) y[m] += b[j] * d[j];
+        for (std::size_t j = 0; j < d.size(); ++j) mac(y[m], b[j], d[j]);
     }
     return y;
 }
@@ -265,7 +298,7 @@ std::vector<BladePeak> rotor_peaks(const ModalResponse& r, double lo, double hi)
             for (int m = 0; m < r.nmode; ++m) {
                 const cplx* b = &r.b[(static_cast<std::size_t>(k) * r.nmode + m) * dim];
                 cplx y(0.0, 0.0);
-                for (std::size_t j = 0; j < dim; ++j) y += b[j] * d[j];
+                for (std::size_t j = 0; j < dim; ++j) mac(y, b[j], d[j]);
                 amp2[i * r.nblade + k] += std::norm(y);
             }
     }
@@ -277,7 +310,7 @@ std::vector<BladePeak> rotor_peaks(const ModalResponse& r, double lo, double hi)
         if (!std::isfinite(top)) throw NumericalFailure("forced response: amplitude not finite");
         for (std::size_t i = 0; i < nx; ++i) {
             const bool up = i == 0 || at(i) >= at(i - 1), down = i + 1 == nx || at(i) >= at(i + 1);
-            if (!up || !down || at(i) < top / 16.0) continue;  // |y| within a factor 4
+            if (!up || !down || at(i) < 0.5 * top) continue;  // |y| within sqrt 2
             const BladePeak p = refine_peak(r, k, x[i == 0 ? 0 : i - 1], x[std::min(i + 1, nx - 1)]);
             if (p.amp > peaks[k].amp) peaks[k] = p;
         }

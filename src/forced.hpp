@@ -48,9 +48,10 @@ struct BladePeak {
 
 // Every blade's largest amplitude in [lo, hi] (frequency ratios), located:
 // the curves are sampled at the poles Re sqrt(1 + p_j), their half-power
-// points, midpoints and 32 uniform points; each local maximum of the samples
-// within a factor 4 of the largest is refined between its neighbours: by
-// bisection on the sign of d|y_k|^2/dOmega (analytic) to 1e-12 relative when
+// points Re -+ |Im| and 25 uniform points; each local maximum of the samples
+// within a factor sqrt 2 of the largest (a resonance sampled at its pole and
+// half-power points is sampled within that factor of its peak) is refined
+// between its neighbours: by regula falsi (Illinois) on the sign of d|y_k|^2/dOmega (analytic) to 1e-12 relative when
 // the slope changes sign there, else by golden section. peaks[k] for blade k.
 std::vector<BladePeak> rotor_peaks(const ModalResponse& r, double lo, double hi);
 
