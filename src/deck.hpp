@@ -97,15 +97,15 @@ struct Case {
     int npk = 1;  // IPK=1: least stable modes made consistent (0: all)
 
     // Forced response (docs/theory.md §8.3)
-    int iforce = 0;                      // 1: engine-order forced response
-    int eo = 0;                          // engine order, 0..N-1
-    cplx fexch{0.0, 0.0};                // IBLADE=2: translation share of the force shape
-    cplx fexca{1.0, 0.0};                // twist share (IBLADE=1: the twist moment)
-    std::vector<cplx> fexcm;             // modal blades: force on each blade mode
+    int iforce = 0;                         // 1: engine-order forced response
+    int eo = 0;                             // engine order, 0..N-1
+    cplx fexch{0.0, 0.0};                   // IBLADE=2: translation share of the force shape
+    cplx fexca{1.0, 0.0};                   // twist share (IBLADE=1: the twist moment)
+    std::vector<cplx> fexcm;                // modal blades: force on each blade mode
     double frfrom_hz = 0.0, frto_hz = 0.0;  // band of the curves; 0: the poles -+5 %
-    int nfrf = 400;                      // points of the printed curves
-    int iworst = 0;                      // 1: worst-case mistuning search
-    double aflim = 1.5;                  // NMC > 0: the AF whose exceedance is listed
+    int nfrf = 400;                         // points of the printed curves
+    int iworst = 0;                         // 1: worst-case mistuning search
+    double aflim = 1.5;                     // NMC > 0: the AF whose exceedance is listed
 };
 
 // How a deck is read. strict: every warning is an error.

@@ -454,9 +454,9 @@ void Builder::check_forced()
     const bool on = has("IFORCE") && integer("IFORCE") == 1;
     auto no_effect = [&](const char* v, const std::string& without, const std::string& with) {
         if (has(v))
-            bad_.add(value(v).pos, std::string(v) + " = " + value_text(value(v)) +
-                                       " has no effect without " + without + "; allowed " +
-                                       with + " with " + v + ", or no " + v);
+            bad_.add(value(v).pos,
+                     std::string(v) + " = " + value_text(value(v)) + " has no effect without " +
+                         without + "; allowed " + with + " with " + v + ", or no " + v);
     };
     if (!on) {
         for (const char* v : {"EO", "FEXCH", "FEXCA", "FRFROM", "FRTO", "NFRF", "IWORST", "AFLIM"})
@@ -465,13 +465,13 @@ void Builder::check_forced()
     }
     need("EO", "IFORCE = 1");
     if (has("EO") && integer("EO") >= n_)
-        bad_.add(value("EO").pos, "EO = " + value_text(value("EO")) +
-                                      " is not an engine order of " + std::to_string(n_) +
-                                      " blades; allowed 0 <= EO <= NBLADE - 1");
+        bad_.add(value("EO").pos,
+                 "EO = " + value_text(value("EO")) + " is not an engine order of " +
+                     std::to_string(n_) + " blades; allowed 0 <= EO <= NBLADE - 1");
     if (has("FRFROM") && has("FRTO") && !(real("FRFROM") < real("FRTO")))
-        bad_.add(value("FRTO").pos, "FRTO = " + real_text(real("FRTO")) +
-                                        " is not above FRFROM = " + real_text(real("FRFROM")) +
-                                        "; allowed FRFROM < FRTO");
+        bad_.add(value("FRTO").pos,
+                 "FRTO = " + real_text(real("FRTO")) + " is not above FRFROM = " +
+                     real_text(real("FRFROM")) + "; allowed FRFROM < FRTO");
     if (iblade_ && *iblade_ == 1) no_effect("FEXCH", "IBLADE = 2", "IBLADE = 2");
     if (nmc_ && *nmc_ == 0) no_effect("AFLIM", "NMC > 0", "NMC > 0");
     if (has("IWORST") && integer("IWORST") == 1 && !given_bad_.count("SIGMAF") &&

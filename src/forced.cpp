@@ -48,8 +48,8 @@ void eigen_left_right(int n, const std::vector<cplx>& a_rowmajor, std::vector<cp
     std::vector<double> rwork(2 * nn);
     int lwork = -1, info = 0;
     cplx query(0.0, 0.0);
-    zgeev_("V", "V", &n, a.data(), &n, values.data(), vl.data(), &n, vr.data(), &n, &query,
-           &lwork, rwork.data(), &info, 1, 1);
+    zgeev_("V", "V", &n, a.data(), &n, values.data(), vl.data(), &n, vr.data(), &n, &query, &lwork,
+           rwork.data(), &info, 1, 1);
     if (info != 0)
         throw NumericalFailure("forced response: zgeev workspace query info = " +
                                std::to_string(info));
@@ -57,8 +57,7 @@ void eigen_left_right(int n, const std::vector<cplx>& a_rowmajor, std::vector<cp
     std::vector<cplx> work(static_cast<std::size_t>(lwork));
     zgeev_("V", "V", &n, a.data(), &n, values.data(), vl.data(), &n, vr.data(), &n, work.data(),
            &lwork, rwork.data(), &info, 1, 1);
-    if (info != 0)
-        throw NumericalFailure("forced response: zgeev info = " + std::to_string(info));
+    if (info != 0) throw NumericalFailure("forced response: zgeev info = " + std::to_string(info));
 }
 
 // Solves the m x m system a x = b in place (row-major a) by Gaussian
@@ -70,8 +69,9 @@ void solve_small(int m, std::vector<cplx>& a, std::vector<cplx>& b)
         for (int i = col + 1; i < m; ++i)
             if (std::abs(a[i * m + col]) > std::abs(a[piv * m + col])) piv = i;
         if (!(std::abs(a[piv * m + col]) > 0.0))
-            throw NumericalFailure("forced response: left and right eigenvectors of a cluster "
-                                   "are not independent (defective Z)");
+            throw NumericalFailure(
+                "forced response: left and right eigenvectors of a cluster "
+                "are not independent (defective Z)");
         if (piv != col) {
             for (int j = 0; j < m; ++j) std::swap(a[col * m + j], a[piv * m + j]);
             std::swap(b[col], b[piv]);
@@ -134,8 +134,7 @@ std::vector<cplx> resolvent(const ModalResponse& r, double omega)
 }
 
 // |y_k|^2 and its derivative with respect to Omega.
-void amplitude2_and_slope(const ModalResponse& r, int k, double omega, double& a2,
-                          double& slope)
+void amplitude2_and_slope(const ModalResponse& r, int k, double omega, double& a2, double& slope)
 {
     const std::size_t dim = r.lambda.size();
     a2 = slope = 0.0;
@@ -311,7 +310,8 @@ std::vector<BladePeak> rotor_peaks(const ModalResponse& r, double lo, double hi)
         for (std::size_t i = 0; i < nx; ++i) {
             const bool up = i == 0 || at(i) >= at(i - 1), down = i + 1 == nx || at(i) >= at(i + 1);
             if (!up || !down || at(i) < 0.5 * top) continue;  // |y| within sqrt 2
-            const BladePeak p = refine_peak(r, k, x[i == 0 ? 0 : i - 1], x[std::min(i + 1, nx - 1)]);
+            const BladePeak p =
+                refine_peak(r, k, x[i == 0 ? 0 : i - 1], x[std::min(i + 1, nx - 1)]);
             if (p.amp > peaks[k].amp) peaks[k] = p;
         }
     }
@@ -333,11 +333,11 @@ std::vector<cplx> engine_order_force(int nblade, int eo, const std::vector<cplx>
     std::vector<cplx> f(static_cast<std::size_t>(nmode) * nblade);
     for (int k = 1; k <= nblade; ++k) {
         // exp(i k beta_EO) with the phase reduced mod N exactly.
-        const double beta = 2.0 * pi * static_cast<double>((static_cast<long long>(k) * eo) %
-                                                           nblade) /
-                            nblade;
+        const double beta = 2.0 * pi *
+            static_cast<double>((static_cast<long long>(k) * eo) % nblade) / nblade;
         const cplx e(std::cos(beta), std::sin(beta));
-        for (int m = 0; m < nmode; ++m) f[static_cast<std::size_t>(m) * nblade + k - 1] = e * fshape[m];
+        for (int m = 0; m < nmode; ++m)
+            f[static_cast<std::size_t>(m) * nblade + k - 1] = e * fshape[m];
     }
     return f;
 }
@@ -383,8 +383,7 @@ Case tuned_case(const Case& c)
 
 double whitehead_bound(int nblade) { return 0.5 * (1.0 + std::sqrt(static_cast<double>(nblade))); }
 
-Amplification amplification(const std::vector<BladePeak>& peaks, double tuned_amp,
-                            double fref_hz)
+Amplification amplification(const std::vector<BladePeak>& peaks, double tuned_amp, double fref_hz)
 {
     Amplification a;
     for (std::size_t k = 0; k < peaks.size(); ++k)

@@ -95,8 +95,7 @@ struct Amplification {
     int blade = 0;         // 1-based
     double freq_hz = 0.0;  // of that peak
 };
-Amplification amplification(const std::vector<BladePeak>& peaks, double tuned_amp,
-                            double fref_hz);
+Amplification amplification(const std::vector<BladePeak>& peaks, double tuned_amp, double fref_hz);
 
 // Whitehead's bound (1 + sqrt N)/2.
 double whitehead_bound(int nblade);
@@ -108,8 +107,7 @@ class SampleSystem {
 public:
     SampleSystem(const Case& c, const CaseResult& base);
     // Z and g for these gamma (size N); throws NumericalFailure on non-finite entries.
-    void build(const std::vector<double>& gamma, std::vector<cplx>& z,
-               std::vector<cplx>& g) const;
+    void build(const std::vector<double>& gamma, std::vector<cplx>& z, std::vector<cplx>& g) const;
     int dim() const { return dim_; }
     int nmode() const { return nmode_; }
     const std::vector<cplx>& fshape() const { return fshape_; }

@@ -21,8 +21,7 @@ std::vector<cplx> wave(int nblade, int nmode, int m, int eo)
 
 // The M x M block of a block-circulant Z on the wave of engine order eo, and
 // whether Z maps the waves onto themselves to 1e-12 of its largest entry.
-bool wave_block(int nblade, int nmode, int eo, const std::vector<cplx>& z,
-                std::vector<cplx>& block)
+bool wave_block(int nblade, int nmode, int eo, const std::vector<cplx>& z, std::vector<cplx>& block)
 {
     const std::size_t dim = static_cast<std::size_t>(nblade) * nmode;
     double big = 0.0;
@@ -38,7 +37,8 @@ bool wave_block(int nblade, int nmode, int eo, const std::vector<cplx>& z,
         for (int n = 0; n < nmode; ++n)
             for (int k = 0; k < nblade; ++k) {
                 const std::size_t at = static_cast<std::size_t>(n) * nblade + k;
-                if (std::abs(ze[at] - block[n * nmode + m] * unit[k]) > 1e-12 * big * nmode * nblade)
+                if (std::abs(ze[at] - block[n * nmode + m] * unit[k]) >
+                    1e-12 * big * nmode * nblade)
                     circulant = false;
             }
         (void)dim;
@@ -60,7 +60,7 @@ TunedPeak tuned_peak(const Case& c, const CaseResult& base)
     std::vector<cplx> zr, ar;
     // The load abar f is the wave times (abar_EO f_shape) when abar is circulant.
     tp.travelling_wave = wave_block(c.nblade, in.nmode, c.eo, z, zr) &&
-                         wave_block(c.nblade, in.nmode, c.eo, in.abar, ar);
+        wave_block(c.nblade, in.nmode, c.eo, in.abar, ar);
     Case own = t;
     own.frfrom_hz = own.frto_hz = 0.0;  // the tuned poles' own band
     if (tp.travelling_wave) {

@@ -68,8 +68,8 @@ std::vector<double> evaluate(const SampleSystem& s, const Case& c,
 {
     std::vector<double> af(patterns.size());
     parallel_for(static_cast<int>(patterns.size()), nthreads, [&](int i) {
-        af[i] = sample_amplification(s, c, gamma_of(patterns[i], "worst-case search"), tuned_amp)
-                    .af;
+        af[i] =
+            sample_amplification(s, c, gamma_of(patterns[i], "worst-case search"), tuned_amp).af;
     });
     return af;
 }
@@ -95,9 +95,8 @@ std::vector<std::vector<double>> starts(const Case& c, const ForcedMonteCarlo* m
     if (mc && !mc->samples.empty()) {
         std::vector<int> order(mc->samples.size());
         for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-        std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-            return mc->samples[a].af > mc->samples[b].af;
-        });
+        std::stable_sort(order.begin(), order.end(),
+                         [&](int a, int b) { return mc->samples[a].af > mc->samples[b].af; });
         for (std::size_t i = 0; i < std::min<std::size_t>(3, order.size()); ++i) {
             std::vector<double> e = sample_deviation(c, order[i] + 1);
             for (double& v : e) v = std::max(-sig, std::min(sig, v));
@@ -130,8 +129,8 @@ ForcedMonteCarlo forced_monte_carlo(const Case& c, const CaseResult& base, doubl
     mc.samples.resize(c.nmc);
     const SampleSystem sys(c, base);
     parallel_for(c.nmc, nthreads, [&](int i) {
-        const std::vector<double> gamma = gamma_of(sample_deviation(c, i + 1),
-                                                   "Monte Carlo sample " + std::to_string(i + 1));
+        const std::vector<double> gamma =
+            gamma_of(sample_deviation(c, i + 1), "Monte Carlo sample " + std::to_string(i + 1));
         mc.samples[i] = sample_amplification(sys, c, gamma, tuned_amp);
         progress_step("forced response samples", c.nmc);
     });
@@ -151,7 +150,8 @@ WorstCase worst_case(const Case& c, const CaseResult& base, double tuned_amp,
     w.start = static_cast<int>(std::max_element(af0.begin(), af0.end()) - af0.begin());
     std::vector<double> eps = first[w.start];
     double best = af0[w.start];
-    for (double h = 0.5 * c.sigmaf; h >= c.sigmaf * 1e-4 && w.evaluations < max_moves * (2 * n + 1);) {
+    for (double h = 0.5 * c.sigmaf;
+         h >= c.sigmaf * 1e-4 && w.evaluations < max_moves * (2 * n + 1);) {
         std::vector<std::vector<double>> moves;
         for (int k = 0; k < n; ++k)
             for (double sgn : {1.0, -1.0}) {
@@ -208,8 +208,8 @@ ForcedStudy forced_study(const Case& c, const CaseResult& base, int nthreads)
     }
     if (c.iworst == 1) {
         st.have_worst = true;
-        st.worst = worst_case(c, base, tuned, st.have_monte_carlo ? &st.monte_carlo : nullptr,
-                              nthreads);
+        st.worst =
+            worst_case(c, base, tuned, st.have_monte_carlo ? &st.monte_carlo : nullptr, nthreads);
     }
     return st;
 }

@@ -72,8 +72,9 @@ std::string deck_section(const Case& c, const ForcedResult& r)
     s += format("  TUNED (EVERY BLADE THE REFERENCE BLADE, %s): PEAK %s AT %s HZ\n",
                 r.tuned.travelling_wave ? "THE EXCITED TRAVELLING WAVE" : "WHOLE ROTOR",
                 fe(tuned, 14, 6).c_str(), ff(r.tuned.peak.omega * c.fref_hz, 14, 6).c_str());
-    s += format("  AMPLIFICATION FACTOR AF = LARGEST BLADE PEAK / TUNED PEAK = %s (BLADE %d AT %s HZ)\n",
-                ff(r.amp.af, 10, 6).c_str(), r.amp.blade, ff(r.amp.freq_hz, 14, 6).c_str());
+    s += format(
+        "  AMPLIFICATION FACTOR AF = LARGEST BLADE PEAK / TUNED PEAK = %s (BLADE %d AT %s HZ)\n",
+        ff(r.amp.af, 10, 6).c_str(), r.amp.blade, ff(r.amp.freq_hz, 14, 6).c_str());
     const double bound = whitehead_bound(c.nblade);
     s += format("  WHITEHEAD'S BOUND (1 + SQRT N)/2 = %s, AF / BOUND = %s\n",
                 ff(bound, 10, 6).c_str(), ff(r.amp.af / bound, 8, 4).c_str());
@@ -83,9 +84,10 @@ std::string deck_section(const Case& c, const ForcedResult& r)
 std::string monte_carlo_section(const Case& c, const ForcedMonteCarlo& m)
 {
     std::string s = heading("FORCED RESPONSE MONTE CARLO");
-    s += format("  NMC = %d SAMPLES, SIGMAF = %s, ISEED = %lld (THE STREAMS OF THE MONTE CARLO"
-                " MISTUNING)\n",
-                c.nmc, ff(c.sigmaf, 10, 6).c_str(), c.iseed);
+    s += format(
+        "  NMC = %d SAMPLES, SIGMAF = %s, ISEED = %lld (THE STREAMS OF THE MONTE CARLO"
+        " MISTUNING)\n",
+        c.nmc, ff(c.sigmaf, 10, 6).c_str(), c.iseed);
     s += format("  AMPLIFICATION FACTOR: MEAN %s   STD DEV %s\n", ff(m.mean, 10, 6).c_str(),
                 ff(m.stddev, 10, 6).c_str());
     for (const PercentileEstimate& p : m.percentiles)
@@ -96,23 +98,24 @@ std::string monte_carlo_section(const Case& c, const ForcedMonteCarlo& m)
     s += format("    LARGEST %s (SAMPLE %d, BLADE %d AT %s HZ), AF / BOUND = %s\n",
                 ff(big.af, 10, 6).c_str(), m.largest, big.blade, ff(big.freq_hz, 14, 6).c_str(),
                 ff(big.af / whitehead_bound(c.nblade), 8, 4).c_str());
-    s += format("  PROBABILITY OF AF > AFLIM = %s: %lld OF %d SAMPLES = %s, 95 %% WILSON SCORE"
-                " INTERVAL %s TO %s\n",
-                ff(c.aflim, 8, 4).c_str(), m.exceeding, c.nmc,
-                ff(m.exceed_probability, 6, 4).c_str(), fe(m.exceed_interval.lower, 10, 3).c_str(),
-                fe(m.exceed_interval.upper, 10, 3).c_str());
+    s += format(
+        "  PROBABILITY OF AF > AFLIM = %s: %lld OF %d SAMPLES = %s, 95 %% WILSON SCORE"
+        " INTERVAL %s TO %s\n",
+        ff(c.aflim, 8, 4).c_str(), m.exceeding, c.nmc, ff(m.exceed_probability, 6, 4).c_str(),
+        fe(m.exceed_interval.lower, 10, 3).c_str(), fe(m.exceed_interval.upper, 10, 3).c_str());
     return s;
 }
 
 std::string worst_section(const Case& c, const WorstCase& w)
 {
-    static const char* const start_names[] = {"ALTERNATING", "SEEDED RANDOM 1", "SEEDED RANDOM 2",
-                                              "MONTE CARLO WORST", "MONTE CARLO 2ND",
-                                              "MONTE CARLO 3RD"};
+    static const char* const start_names[] = {"ALTERNATING",     "SEEDED RANDOM 1",
+                                              "SEEDED RANDOM 2", "MONTE CARLO WORST",
+                                              "MONTE CARLO 2ND", "MONTE CARLO 3RD"};
     std::string s = heading("WORST-CASE MISTUNING (IWORST)");
-    s += format("  MAXIMUM AF OVER |W_K/W0 - 1| <= SIGMAF = %s: COMPASS SEARCH FROM THE %s START,"
-                " %d EVALUATIONS\n",
-                ff(c.sigmaf, 10, 6).c_str(), start_names[w.start], w.evaluations);
+    s += format(
+        "  MAXIMUM AF OVER |W_K/W0 - 1| <= SIGMAF = %s: COMPASS SEARCH FROM THE %s START,"
+        " %d EVALUATIONS\n",
+        ff(c.sigmaf, 10, 6).c_str(), start_names[w.start], w.evaluations);
     const double bound = whitehead_bound(c.nblade);
     s += format("  AF = %s (BLADE %d AT %s HZ), AF / BOUND = %s\n", ff(w.amp.af, 10, 6).c_str(),
                 w.amp.blade, ff(w.amp.freq_hz, 14, 6).c_str(), ff(w.amp.af / bound, 8, 4).c_str());

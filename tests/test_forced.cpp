@@ -92,8 +92,7 @@ std::vector<cplx> solve(int n, std::vector<cplx> a, std::vector<cplx> b)
 
 // The response y of (Kbar - Omega^2 D) y = f, Kbar = abar^-1 (formed column by
 // column with solve()), D = Mbar + (mu/lam^2) Abar (assemble_z with abar = I).
-std::vector<cplx> direct_response(const FlutterInput& in, const std::vector<cplx>& f,
-                                  double omega)
+std::vector<cplx> direct_response(const FlutterInput& in, const std::vector<cplx>& f, double omega)
 {
     const int n = static_cast<int>(f.size());
     FlutterInput unit = in;
@@ -113,8 +112,7 @@ std::vector<cplx> direct_response(const FlutterInput& in, const std::vector<cplx
 
 // The largest of amp(Omega) over [lo, hi]: a scan of `points` samples, then
 // golden section on the best sample's neighbours down to 1e-13 relative.
-BladePeak scan_peak(const std::function<double(double)>& amp, double lo, double hi,
-                    int points)
+BladePeak scan_peak(const std::function<double(double)>& amp, double lo, double hi, int points)
 {
     int best = 0;
     double top = -1.0;
@@ -226,9 +224,8 @@ TEST(Forced, PeaksAgreeWithDenseScanAndGoldenSection)
     const CaseResult base = analyse_case(c);
     const ForcedResult fr = forced_response(c, base);
     for (int k = 0; k < c.nblade; ++k) {
-        const BladePeak p = scan_peak(
-            [&](double w) { return blade_amplitude(fr.rotor, k, w); }, fr.band.lo, fr.band.hi,
-            20001);
+        const BladePeak p = scan_peak([&](double w) { return blade_amplitude(fr.rotor, k, w); },
+                                      fr.band.lo, fr.band.hi, 20001);
         EXPECT_NEAR(fr.peaks[k].amp, p.amp, 1e-12 * p.amp) << "blade " << k + 1;
         EXPECT_NEAR(fr.peaks[k].omega, p.omega, 1e-8 * p.omega) << "blade " << k + 1;
     }
@@ -257,7 +254,8 @@ TEST(Forced, OneMistunedBladeMatchesShermanMorrisonModel)
         std::vector<cplx> h(n, 0.0), y0(n, 0.0), y(n);
         for (int r = 1; r <= n; ++r) {
             const cplx t = cplx(1.0, g) - omega * omega * (1.0 + scale * c.cmeta[r - 1]);
-            for (int m = 0; m < n; ++m) h[m] += std::polar(1.0, 2.0 * pi * r * m / n) / t / double(n);
+            for (int m = 0; m < n; ++m)
+                h[m] += std::polar(1.0, 2.0 * pi * r * m / n) / t / double(n);
         }
         std::vector<cplx> f = engine_order_force(n, c.eo, {cplx(1.0, 0.0)});
         for (int k = 0; k < n; ++k)
@@ -337,4 +335,65 @@ TEST(Forced, PercentileIntervalFromOrderStatistics)
     EXPECT_EQ(p.value, 50.5);
     EXPECT_EQ(p.interval.lower, 41.0);
     EXPECT_EQ(p.interval.upper, 60.0);
+}
+
+namespace {
+
+std::string deck_error(const std::string& deck)
+{
+    try {
+        read_deck(deck, "t.deck", 1);
+    } catch (const nml::Error& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+// Expected: the rules between the forced-response variables of docs/deck.md
+// ("Rules between variables"), each message naming FILE:LINE:COL and what is
+// allowed; a good deck reads in both forms to the same Case fields.
+TEST(Forced, DeckRulesAndBothForms)
+{
+    const std::string head = "T\n&CASE NBLADE=4, FREF=100., IAERO=0,";
+    EXPECT_EQ(deck_error(head + " IFORCE=1, EO=4 /\n"),
+              "t.deck:2:50: error: EO = 4 is not an engine order of 4 blades; allowed 0 <= EO "
+              "<= NBLADE - 1");
+    EXPECT_EQ(deck_error(head + " EO=1 /\n"),
+              "t.deck:2:40: error: EO = 1 has no effect without IFORCE = 1; allowed IFORCE = 1 "
+              "with EO, or no EO");
+    EXPECT_EQ(deck_error(head + " IFORCE=1, EO=1, IWORST=1 /\n"),
+              "t.deck:2:60: error: IWORST = 1 searches mistuning patterns with |w_k/w0 - 1| <= "
+              "SIGMAF, but SIGMAF = 0; allowed SIGMAF > 0 with IWORST = 1");
+    EXPECT_NE(deck_error(head + " IFORCE=1 /\n").find("EO is missing (IFORCE = 1)"),
+              std::string::npos);
+    const Case n = read_deck(head +
+                                 " IFORCE=1, EO=1, IWORST=1, SIGMAF=0.01, FEXCA=(2.,1.),"
+                                 " FRFROM=90., FRTO=110., NFRF=20 /\n",
+                             "t.deck", 1)
+                       .at(0);
+    EXPECT_EQ(n.iforce, 1);
+    EXPECT_EQ(n.eo, 1);
+    EXPECT_EQ(n.iworst, 1);
+    EXPECT_EQ(n.fexca, cplx(2.0, 1.0));
+    EXPECT_EQ(n.frfrom_hz, 90.0);
+    EXPECT_EQ(n.frto_hz, 110.0);
+    EXPECT_EQ(n.nfrf, 20);
+    // The same case on cards: control, cascade (FREF in 61-70), ring, study
+    // (SIGMAF 41-50, IFORCE 71-72), forced card, force-shape card.
+    const std::string cards = "T\n    4    0\n" + std::string(60, ' ') + "      100.\n\n" +
+        std::string(40, ' ') + "      0.01" + std::string(20, ' ') + " 1\n" +
+        "    1   20    1       90.      110.\n" + std::string(30, ' ') +
+        "             2.             1.\n";
+    const Case k = read_deck(cards, "t.crd", 1).at(0);
+    EXPECT_EQ(k.iforce, 1);
+    EXPECT_EQ(k.eo, 1);
+    EXPECT_EQ(k.iworst, 1);
+    EXPECT_EQ(k.sigmaf, 0.01);
+    EXPECT_EQ(k.fexca, cplx(2.0, 1.0));
+    EXPECT_EQ(k.fexch, cplx(0.0, 0.0));
+    EXPECT_EQ(k.frfrom_hz, 90.0);
+    EXPECT_EQ(k.frto_hz, 110.0);
+    EXPECT_EQ(k.nfrf, 20);
 }

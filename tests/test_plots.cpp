@@ -605,12 +605,9 @@ TEST(Plots, EveryReferenceCasePictureFromTheBinary)
     // six + ring; study_tp125: three IVEC 0 cases of four each, + sweep,
     // + Monte Carlo, + ring; forced_tp125 fig09's six + Monte Carlo + forced
     // response + amplification histogram.
-    const std::vector<std::pair<std::string, int>> decks = {{"fig01_ring12", 2},
-                                                            {"fig02_table1", 7},
-                                                            {"fig09_tp125", 6},
-                                                            {"fig17_tp125_ring", 7},
-                                                            {"study_tp125", 15},
-                                                            {"forced_tp125", 9}};
+    const std::vector<std::pair<std::string, int>> decks = {
+        {"fig01_ring12", 2},     {"fig02_table1", 7}, {"fig09_tp125", 6},
+        {"fig17_tp125_ring", 7}, {"study_tp125", 15}, {"forced_tp125", 9}};
     for (const auto& d : decks) {
         const std::string dir = fresh_dir("reference_" + d.first);
         const std::string deck = std::string(MF_SOURCE_DIR) + "/reference_cases/" + d.first +
