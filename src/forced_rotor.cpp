@@ -23,7 +23,6 @@ std::vector<cplx> wave(int nblade, int nmode, int m, int eo)
 // whether Z maps the waves onto themselves to 1e-12 of its largest entry.
 bool wave_block(int nblade, int nmode, int eo, const std::vector<cplx>& z, std::vector<cplx>& block)
 {
-    const std::size_t dim = static_cast<std::size_t>(nblade) * nmode;
     double big = 0.0;
     for (const cplx& v : z) big = std::max(big, std::abs(v));
     block.assign(static_cast<std::size_t>(nmode) * nmode, cplx(0.0, 0.0));
@@ -41,7 +40,6 @@ bool wave_block(int nblade, int nmode, int eo, const std::vector<cplx>& z, std::
                     1e-12 * big * nmode * nblade)
                     circulant = false;
             }
-        (void)dim;
     }
     return circulant;
 }
