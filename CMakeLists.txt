@@ -54,6 +54,11 @@ target_link_libraries(mf_run PUBLIC mf_deck mf_smith mf_ring mf_flutter Threads:
 # One run of decks (run.hpp), its files and its progress line.
 target_sources(mf_run PRIVATE src/run.cpp src/files.cpp src/progress.cpp)
 
+# Parts split off the files above along their seams (listing sections, locus
+# pictures, value checks); the driver of each stays in its file.
+target_sources(mf_run PRIVATE src/listing_sections.cpp src/plots_locus.cpp)
+target_sources(mf_deck PRIVATE src/deck_values.cpp)
+
 add_executable(mistflut src/main.cpp)
 target_link_libraries(mistflut PRIVATE mf_run Boost::program_options)
 target_compile_definitions(mistflut PRIVATE MISTFLUT_VERSION="${PROJECT_VERSION}")

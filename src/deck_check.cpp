@@ -1,6 +1,6 @@
 // The form-independent case builder: CaseInput -> validated Case. Checks, in
 // this order, and every violation is collected (thrown together, text order):
-//   A. each value on its own: type, finite, inside the table's range;
+//   A. each value on its own: type, finite, inside the table's range (deck_values.cpp);
 //   B. indices against NBLADE (GAMMA(13) with NBLADE = 12), lists too short;
 //   C. required-if rules and rules between variables (GAMMA with FBLADE,
 //      the sweep's range), and study inputs that do nothing or contradict.
@@ -8,6 +8,7 @@
 // and a rule that depends on a rejected IAERO, IMECH, NMC or SWEEP is skipped.
 // Fails: DeckErrors, "FILE:LINE:COL: error: NAME = value what; allowed ...".
 #include "deck.hpp"
+#include "deck_check_detail.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -24,83 +25,7 @@ using nml::Pos;
 using nml::Type;
 using nml::Value;
 
-bool before(const Pos& a, const Pos& b)
-{
-    return a.line != b.line ? a.line < b.line : a.col < b.col;
-}
-
-std::string pos_text(const Pos& p) { return std::to_string(p.line) + ":" + std::to_string(p.col); }
-
-double number(const Value& v) { return v.type == Type::Integer ? static_cast<double>(v.i) : v.r; }
-
-// "GAMMA(3)", "ASUP(2,5)", "MACH".
-std::string element_name(const DeckVariable& dv, int k, int l)
-{
-    if (dv.rank == 0) return dv.name;
-    if (dv.rank == 1) return std::string(dv.name) + "(" + std::to_string(k) + ")";
-    return std::string(dv.name) + "(" + std::to_string(k) + "," + std::to_string(l) + ")";
-}
-
-// "NAME = value" as the deck gave it (a string without its card field's blanks).
-std::string said(const DeckVariable& dv, const GivenValue& g)
-{
-    const std::string name = element_name(dv, g.k, g.l);
-    if (g.value.type != Type::Character) return name + " = " + value_text(g.value);
-    return name + " = '" + upper_trim(g.value.s) + "'";
-}
-
-struct Violations {
-    std::vector<nml::Error> list;
-    void add(const Pos& pos, const std::string& message) { list.emplace_back(pos, message); }
-};
-
-// Check A for one value; false when it is rejected.
-bool check_value(const GivenValue& g, Violations& bad)
-{
-    const DeckVariable* dv = find_deck_variable(g.name);
-    const Pos& pos = g.value.pos;
-    if (!dv) {
-        std::string names;
-        for (const DeckVariable& v : deck_variables())
-            names += (names.empty() ? "" : " ") + std::string(v.name);
-        bad.add(pos, g.name + " is not a deck variable; allowed " + names);
-        return false;
-    }
-    const Type t = g.value.type;
-    if (!(t == dv->type || (dv->type == Type::Real && t == Type::Integer))) {
-        bad.add(pos,
-                said(*dv, g) + " is " + nml::type_name(t) + "; allowed " +
-                    nml::type_name(dv->type) + ": " + allowed_text(*dv));
-        return false;
-    }
-    if (dv->type == Type::Character) {
-        const std::string s = upper_trim(g.value.s);
-        const DeckVariable* target = find_deck_variable(s);
-        if (s.empty() || (target && target->sweepable)) return true;
-        std::vector<std::string> sweepable;
-        for (const DeckVariable& v : deck_variables())
-            if (v.sweepable) sweepable.push_back(v.name);
-        const std::string near = nml::nearest_name(s, sweepable);
-        bad.add(pos,
-                said(*dv, g) + " is not a variable that can be swept" +
-                    (near.empty() ? "" : " (did you mean " + near + "?)") + "; allowed " +
-                    allowed_text(*dv));
-        return false;
-    }
-    if (dv->type == Type::Complex) {
-        if (std::isfinite(g.value.z.real()) && std::isfinite(g.value.z.imag())) return true;
-        bad.add(pos, said(*dv, g) + " is not finite; allowed " + allowed_text(*dv));
-        return false;
-    }
-    const double v = number(g.value);
-    if (in_range(v, dv->range)) return true;
-    std::string what = std::isfinite(v) ? "is out of range" : "is not a finite number";
-    if (g.name == "STAGGR" && std::isfinite(v))
-        what = "is a degenerate stagger (xi = 90 - STAGGR = " + real_text(90.0 - v) +
-            " deg, not strictly between -90 and 90)";
-    bad.add(pos, said(*dv, g) + " " + what + "; allowed " + allowed_text(*dv));
-    return false;
-}
+using namespace deck_detail;
 
 class Builder {
 public:
@@ -300,23 +225,6 @@ bool Builder::check_frequency_or_departure(const std::string& freq, const std::s
     if (!f && !given_bad_.count(freq)) return false;
     need_all(freq, freq + ", once given, is needed for every k = 1.." + std::to_string(n_));
     return true;
-}
-
-// Whether the table's rule "required if ON=v", "ON>v" or "ON in a,b" holds
-// for ON = value.
-bool required_now(const char* rule, const std::string& on, long long value)
-{
-    const std::string head = "required if " + on, r = rule;
-    if (r.compare(0, head.size(), head) != 0) return false;
-    const std::string cond = r.substr(head.size());
-    if (cond[0] == '>') return value > std::stoll(cond.substr(1));
-    if (cond[0] == '=') return value == std::stoll(cond.substr(1));
-    if (cond.compare(0, 4, " in ") != 0) return false;
-    for (std::size_t p = 4; p < cond.size(); p = cond.find(',', p) + 1) {
-        if (std::stoll(cond.substr(p)) == value) return true;
-        if (cond.find(',', p) == std::string::npos) break;
-    }
-    return false;
 }
 
 // The table's required-if rules on IAERO and IMECH, and IMECH = 3's ASUP.
@@ -597,15 +505,6 @@ Case Builder::assemble()
 }  // namespace
 
 Case build_case(const CaseInput& in) { return Builder(in).build(); }
-
-std::string upper_trim(const std::string& s)
-{
-    const std::size_t b = s.find_first_not_of(' '), e = s.find_last_not_of(' ');
-    if (b == std::string::npos) return "";
-    std::string t = s.substr(b, e - b + 1);
-    for (char& c : t) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    return t;
-}
 
 Case case_from_values(int number, const std::string& title, const Pos& where, bool card_form,
                       const std::vector<GivenValue>& given, const Pos& missing_at,

@@ -33,5 +33,10 @@ void eigen_locus_labels(const Case& c, const CaseResult& r, bool overlay,
 // first.
 void coeff_locus_labels(const Case& c, const CaseResult& r, std::map<std::string, std::string>& v);
 
+// The loci scripts (plots_locus.cpp): Figs. 2, 3, 6, 13, 17, the eigenvalues p
+// in the complex plane; Figs. 9, 10, 20, C_M(eta) over the N phases.
+extern const char* const eigen_locus;
+extern const char* const coeff_locus;
+
 }  // namespace plots_detail
 }  // namespace mistflut

@@ -1,0 +1,44 @@
+// Internals of the case builder (deck_check.cpp) kept in deck_values.cpp:
+// check A of each value on its own (type, finite, inside the table's range),
+// the names and positions its messages use, and the reading of the table's
+// required-if rules.
+#pragma once
+
+#include "deck.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mistflut {
+namespace deck_detail {
+
+// True when a comes before b in the deck (line, then column).
+bool before(const nml::Pos& a, const nml::Pos& b);
+
+// "LINE:COL".
+std::string pos_text(const nml::Pos& p);
+
+// An integer or real value as a double.
+double number(const nml::Value& v);
+
+// "GAMMA(3)", "ASUP(2,5)", "MACH".
+std::string element_name(const DeckVariable& dv, int k, int l);
+
+// "NAME = value" as the deck gave it (a string without its card field's blanks).
+std::string said(const DeckVariable& dv, const GivenValue& g);
+
+// The violations found so far, each with its position.
+struct Violations {
+    std::vector<nml::Error> list;
+    void add(const nml::Pos& pos, const std::string& message) { list.emplace_back(pos, message); }
+};
+
+// Check A for one value; false when it is rejected (the violation added to bad).
+bool check_value(const GivenValue& g, Violations& bad);
+
+// Whether the table's rule "required if ON=v", "ON>v" or "ON in a,b" holds
+// for ON = value.
+bool required_now(const char* rule, const std::string& on, long long value);
+
+}  // namespace deck_detail
+}  // namespace mistflut

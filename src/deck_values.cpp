@@ -1,0 +1,116 @@
+// Check A of the case builder (deck_check.cpp): each value on its own, its
+// type, finiteness and the table's range, and the helpers its messages and
+// the builder's other checks share. Messages: "NAME = value what; allowed ...".
+#include "deck_check_detail.hpp"
+
+#include <cctype>
+#include <cmath>
+
+namespace mistflut {
+
+namespace deck_detail {
+
+using nml::Pos;
+using nml::Type;
+using nml::Value;
+
+bool before(const Pos& a, const Pos& b)
+{
+    return a.line != b.line ? a.line < b.line : a.col < b.col;
+}
+
+std::string pos_text(const Pos& p) { return std::to_string(p.line) + ":" + std::to_string(p.col); }
+
+double number(const Value& v) { return v.type == Type::Integer ? static_cast<double>(v.i) : v.r; }
+
+// "GAMMA(3)", "ASUP(2,5)", "MACH".
+std::string element_name(const DeckVariable& dv, int k, int l)
+{
+    if (dv.rank == 0) return dv.name;
+    if (dv.rank == 1) return std::string(dv.name) + "(" + std::to_string(k) + ")";
+    return std::string(dv.name) + "(" + std::to_string(k) + "," + std::to_string(l) + ")";
+}
+
+// "NAME = value" as the deck gave it (a string without its card field's blanks).
+std::string said(const DeckVariable& dv, const GivenValue& g)
+{
+    const std::string name = element_name(dv, g.k, g.l);
+    if (g.value.type != Type::Character) return name + " = " + value_text(g.value);
+    return name + " = '" + upper_trim(g.value.s) + "'";
+}
+
+// Check A for one value; false when it is rejected.
+bool check_value(const GivenValue& g, Violations& bad)
+{
+    const DeckVariable* dv = find_deck_variable(g.name);
+    const Pos& pos = g.value.pos;
+    if (!dv) {
+        std::string names;
+        for (const DeckVariable& v : deck_variables())
+            names += (names.empty() ? "" : " ") + std::string(v.name);
+        bad.add(pos, g.name + " is not a deck variable; allowed " + names);
+        return false;
+    }
+    const Type t = g.value.type;
+    if (!(t == dv->type || (dv->type == Type::Real && t == Type::Integer))) {
+        bad.add(pos,
+                said(*dv, g) + " is " + nml::type_name(t) + "; allowed " +
+                    nml::type_name(dv->type) + ": " + allowed_text(*dv));
+        return false;
+    }
+    if (dv->type == Type::Character) {
+        const std::string s = upper_trim(g.value.s);
+        const DeckVariable* target = find_deck_variable(s);
+        if (s.empty() || (target && target->sweepable)) return true;
+        std::vector<std::string> sweepable;
+        for (const DeckVariable& v : deck_variables())
+            if (v.sweepable) sweepable.push_back(v.name);
+        const std::string near = nml::nearest_name(s, sweepable);
+        bad.add(pos,
+                said(*dv, g) + " is not a variable that can be swept" +
+                    (near.empty() ? "" : " (did you mean " + near + "?)") + "; allowed " +
+                    allowed_text(*dv));
+        return false;
+    }
+    if (dv->type == Type::Complex) {
+        if (std::isfinite(g.value.z.real()) && std::isfinite(g.value.z.imag())) return true;
+        bad.add(pos, said(*dv, g) + " is not finite; allowed " + allowed_text(*dv));
+        return false;
+    }
+    const double v = number(g.value);
+    if (in_range(v, dv->range)) return true;
+    std::string what = std::isfinite(v) ? "is out of range" : "is not a finite number";
+    if (g.name == "STAGGR" && std::isfinite(v))
+        what = "is a degenerate stagger (xi = 90 - STAGGR = " + real_text(90.0 - v) +
+            " deg, not strictly between -90 and 90)";
+    bad.add(pos, said(*dv, g) + " " + what + "; allowed " + allowed_text(*dv));
+    return false;
+}
+
+bool required_now(const char* rule, const std::string& on, long long value)
+{
+    const std::string head = "required if " + on, r = rule;
+    if (r.compare(0, head.size(), head) != 0) return false;
+    const std::string cond = r.substr(head.size());
+    if (cond[0] == '>') return value > std::stoll(cond.substr(1));
+    if (cond[0] == '=') return value == std::stoll(cond.substr(1));
+    if (cond.compare(0, 4, " in ") != 0) return false;
+    for (std::size_t p = 4; p < cond.size(); p = cond.find(',', p) + 1) {
+        if (std::stoll(cond.substr(p)) == value) return true;
+        if (cond.find(',', p) == std::string::npos) break;
+    }
+    return false;
+}
+
+}  // namespace deck_detail
+
+std::string upper_trim(const std::string& s)
+{
+    const std::size_t b = s.find_first_not_of(' '), e = s.find_last_not_of(' ');
+    if (b == std::string::npos) return "";
+    std::string t = s.substr(b, e - b + 1);
+    for (char& c : t) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return t;
+}
+
+}  // namespace mistflut
