@@ -1,5 +1,5 @@
 # The NAMELIST and fixed-format card readers; they know nothing of flutter.
-add_library(namelist STATIC namelist.cpp numbers.cpp cards.cpp nearest.cpp)
+add_library(namelist STATIC namelist.cpp lexer.cpp values.cpp numbers.cpp cards.cpp nearest.cpp)
 target_include_directories(namelist PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Unit tests.

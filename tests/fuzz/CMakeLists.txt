@@ -23,7 +23,9 @@ add_library(mf_fuzz_input STATIC ${CMAKE_SOURCE_DIR}/namelist/namelist.cpp
                                  ${CMAKE_SOURCE_DIR}/src/deck_check.cpp
                                  ${CMAKE_SOURCE_DIR}/src/deck_cards.cpp)
 # Parts split off the files above along their seams.
-target_sources(mf_fuzz_input PRIVATE ${CMAKE_SOURCE_DIR}/src/deck_values.cpp)
+target_sources(mf_fuzz_input PRIVATE ${CMAKE_SOURCE_DIR}/namelist/lexer.cpp
+                                     ${CMAKE_SOURCE_DIR}/namelist/values.cpp
+                                     ${CMAKE_SOURCE_DIR}/src/deck_values.cpp)
 target_include_directories(mf_fuzz_input PUBLIC ${CMAKE_SOURCE_DIR}/namelist ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(mf_fuzz_input PRIVATE ${mf_fuzz_flags})
 
