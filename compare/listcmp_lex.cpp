@@ -184,6 +184,16 @@ static std::size_t scan_imaginary_pair(const std::string& s, std::size_t i, Real
     return j + 1 - i;
 }
 
+static bool is_asterisk(char c) { return c == '*'; }
+
+// The number of characters from s[i] on that all satisfy in_run.
+static std::size_t run_length(const std::string& s, std::size_t i, bool (*in_run)(char))
+{
+    std::size_t j = i;
+    while (j < s.size() && in_run(s[j])) ++j;
+    return j - i;
+}
+
 std::vector<Token> lex_line(const std::string& s)
 {
     std::vector<Token> out;
@@ -210,23 +220,13 @@ std::vector<Token> lex_line(const std::string& s)
     };
     while (i < n) {
         const char c = s[i];
-        if (is_blank(c)) {
-            std::size_t j = i;
-            while (j < n && is_blank(s[j])) ++j;
-            push(Kind::Space, i, j - i);
-            i = j;
+        const std::size_t blanks = run_length(s, i, is_blank);
+        const std::size_t stars = run_length(s, i, is_asterisk);
+        if (blanks > 0 || stars >= 2) {  // a blank run, or an overflowed field (** or more)
+            push(blanks > 0 ? Kind::Space : Kind::Overflow, i, blanks + stars);
+            i += blanks + stars;
             after_real = after_integer = false;
             continue;
-        }
-        if (c == '*') {
-            std::size_t j = i;
-            while (j < n && s[j] == '*') ++j;
-            if (j - i >= 2) {
-                push(Kind::Overflow, i, j - i);
-                i = j;
-                after_real = after_integer = false;
-                continue;
-            }
         }
         if (c == '(') {
             Real re, im;

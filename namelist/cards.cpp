@@ -139,6 +139,42 @@ std::optional<double> field_real(const std::string& s, int d)
     return nml::parse_fortran_real(sign + digits + rest);
 }
 
+// The card's columns as read_card reads them: columns 73-80 dropped, padded
+// with blanks to the fields' total width (and to 72 columns). A tab in the card
+// is an error (nml::Error naming its column); text after the last field and
+// before column 73 is a warning (when warnings is given).
+std::string card_columns(const std::string& line, std::size_t total, const nml::Pos& line_pos,
+                         std::vector<nml::Warning>* warnings)
+{
+    nml::Pos at = line_pos;
+    for (std::size_t k = 0; k < line.size(); ++k) {
+        if (line[k] == '\t') {
+            at.col = static_cast<int>(k) + 1;
+            throw nml::Error(at,
+                             "tab character in column " + std::to_string(at.col) +
+                                 ": cards are read by column, use blanks");
+        }
+    }
+    std::string card = line.substr(0, std::min<std::size_t>(line.size(), kCardColumns));
+    card.resize(std::max<std::size_t>(total, kCardColumns), ' ');
+    if (warnings && total < kCardColumns) {
+        const std::size_t b = card.find_first_not_of(' ', total);
+        if (b != std::string::npos) {
+            const std::size_t e = card.find_last_not_of(' ');
+            nml::Pos p = line_pos;
+            p.col = static_cast<int>(b) + 1;
+            warnings->push_back({p,
+                                 "text '" + card.substr(b, e - b + 1) + "' in " +
+                                     columns(p.col, static_cast<int>(e - b) + 1) +
+                                     " is after the card's last field (column " +
+                                     std::to_string(total) +
+                                     ") and is ignored; allowed "
+                                     "blanks there (or a sequence number in columns 73-80)"});
+        }
+    }
+    return card;
+}
+
 }  // namespace
 
 // Parses a format such as "(I5,2X,3F10.0,A8)" or "2(I5,F10.3)".
@@ -169,34 +205,9 @@ std::vector<Field> parse_format(const std::string& format)
 std::vector<FieldValue> read_card(const std::string& line, const std::vector<Field>& format,
                                   const nml::Pos& line_pos, std::vector<nml::Warning>* warnings)
 {
-    nml::Pos at = line_pos;
-    for (std::size_t k = 0; k < line.size(); ++k) {
-        if (line[k] == '\t') {
-            at.col = static_cast<int>(k) + 1;
-            throw nml::Error(at,
-                             "tab character in column " + std::to_string(at.col) +
-                                 ": cards are read by column, use blanks");
-        }
-    }
     std::size_t total = 0;
     for (const Field& f : format) total += static_cast<std::size_t>(f.width);
-    std::string card = line.substr(0, std::min<std::size_t>(line.size(), kCardColumns));
-    card.resize(std::max<std::size_t>(total, kCardColumns), ' ');
-    if (warnings && total < kCardColumns) {
-        const std::size_t b = card.find_first_not_of(' ', total);
-        if (b != std::string::npos) {
-            const std::size_t e = card.find_last_not_of(' ');
-            nml::Pos p = line_pos;
-            p.col = static_cast<int>(b) + 1;
-            warnings->push_back({p,
-                                 "text '" + card.substr(b, e - b + 1) + "' in " +
-                                     columns(p.col, static_cast<int>(e - b) + 1) +
-                                     " is after the card's last field (column " +
-                                     std::to_string(total) +
-                                     ") and is ignored; allowed "
-                                     "blanks there (or a sequence number in columns 73-80)"});
-        }
-    }
+    const std::string card = card_columns(line, total, line_pos, warnings);
 
     std::vector<FieldValue> out;
     std::size_t col = 0;

@@ -111,3 +111,17 @@ mf_test(test_pk mf_run mf_ref_typsec)
 add_test(NAME docs.references COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/doc_refs.sh ${CMAKE_SOURCE_DIR})
 add_test(NAME docs.references.selftest COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/doc_refs.sh --selftest)
 set_tests_properties(docs.references docs.references.selftest PROPERTIES LABELS docs SKIP_RETURN_CODE 77)
+
+# Test files split along their test groups (each under the 600 lines of style.code_size).
+mf_test(test_plots_drawn mf_run)
+mf_test(test_deck_catalogue mf_deck)
+mf_test(test_flutter_mode mf_flutter)
+mf_test(test_smith_resonance mf_smith mf_reference)
+
+# Routines a person can hold in their head (label style): no tracked source
+# under src/ namelist/ compare/ tests/ bench/ over 600 lines, no function body
+# over 80 (tests/code_size.sh states the rule and holds the two limits); the
+# selftest runs the script on a good and a bad fixture it builds.
+add_test(NAME style.code_size COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/code_size.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME style.code_size.selftest COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/code_size.sh --selftest)
+set_tests_properties(style.code_size style.code_size.selftest PROPERTIES LABELS style SKIP_RETURN_CODE 77)
