@@ -58,6 +58,8 @@ target_sources(mf_run PRIVATE src/run.cpp src/files.cpp src/progress.cpp)
 # pictures, value checks); the driver of each stays in its file.
 target_sources(mf_run PRIVATE src/listing_sections.cpp src/plots_locus.cpp)
 target_sources(mf_deck PRIVATE src/deck_values.cpp)
+# SIGTERM or SIGINT during a run: the empty output directories it made are removed.
+target_sources(mf_run PRIVATE src/interrupt.cpp)
 
 add_executable(mistflut src/main.cpp)
 target_link_libraries(mistflut PRIVATE mf_run Boost::program_options)

@@ -138,7 +138,8 @@ Sub Reader::read_one_subscript(const VarSpec& spec, std::size_t d, const Pos& op
             throw Error(at,
                         "subscript " + std::to_string(x) + " of '" + spec.name +
                             "' is outside its bounds " + std::to_string(first) + ":" +
-                            std::to_string(last));
+                            std::to_string(last) + "; allowed " + std::to_string(first) +
+                            " <= subscript <= " + std::to_string(last));
     };
     bool has_lo = read_subscript_int(&v, &p);
     if (has_lo) {

@@ -133,7 +133,8 @@ Value Reader::read_value(const VarSpec& spec, const std::string& designator)
         if (rc == 2)
             throw Error(v.pos,
                         "integer " + t + " for '" + designator +
-                            "' is outside the range of a default INTEGER");
+                            "' is outside the range of a default INTEGER; allowed -2147483648 to "
+                            "2147483647");
         if (rc == 0) return v;
         if (convert_real(t)) throw Error(v.pos, want + ", found the real number '" + t + "'");
         throw Error(v.pos, want + ", found '" + t + "'");

@@ -53,6 +53,25 @@ std::string title_of(const std::string& line, const Pos& pos)
     return e == std::string::npos ? "" : t.substr(0, e + 1);
 }
 
+// A deck is text: a NUL byte (a binary file, or UTF-16) is refused at its line
+// and column before anything is read, once the first title card has passed
+// title_of (which names the first control character of a title).
+void refuse_nul(const std::vector<std::string>& lines, const std::string& file)
+{
+    std::size_t i = 0;
+    while (i < lines.size() && blank_line(lines[i])) ++i;
+    if (i < lines.size()) title_of(lines[i], Pos{file, static_cast<int>(i) + 1, 0});
+    for (; i < lines.size(); ++i) {
+        const std::size_t at = lines[i].find('\0');
+        if (at == std::string::npos) continue;
+        const int col = static_cast<int>(at) + 1;
+        throw nml::Error({file, static_cast<int>(i) + 1, col},
+                         "NUL byte (0x00) in column " + std::to_string(col) +
+                             ": the deck is not text; allowed printable characters, blanks and "
+                             "tabs");
+    }
+}
+
 // Text past column 80 of a title card is not part of the title (a card has
 // 80 columns); like text past a card's last field it is a warning, with
 // --strict an error. Empty when the card ends by column 80.
@@ -262,6 +281,11 @@ std::vector<Case> read_deck(const std::string& text, const std::string& file, in
 {
     const bool bom = text.compare(0, 3, "\xEF\xBB\xBF") == 0;
     const std::vector<std::string> lines = nml::split_lines(bom ? text.substr(3) : text);
+    try {
+        refuse_nul(lines, file);
+    } catch (const nml::Error& e) {
+        throw DeckErrors({e}, false);
+    }
     std::vector<Case> cases;
     DeckReport report;
     int number = first_number;

@@ -9,6 +9,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <string>
 #include <utility>
@@ -42,6 +43,10 @@ void usage(std::ostream& os, const po::options_description& opts)
 std::string check_options(const po::variables_map& vm, const RunOptions& run)
 {
     if (run.decks.empty()) return "mistflut: error: no deck given (mistflut --help)";
+    const auto stdin_count = std::count(run.decks.begin(), run.decks.end(), std::string("-"));
+    if (stdin_count > 1)
+        return "mistflut: error: standard input (-) is given " + std::to_string(stdin_count) +
+            " times; allowed '-' once among the decks (standard input can be read only once)";
     const std::pair<const char*, const char*> paths[] = {
         {"listing", "-o"}, {"csv", "--csv"}, {"plot", "--plot"}};
     for (const auto& [name, shown] : paths)
@@ -52,9 +57,7 @@ std::string check_options(const po::variables_map& vm, const RunOptions& run)
         return "mistflut: error: --ncoll " + std::to_string(run.ncoll) +
             " is outside the allowed range " + std::to_string(ncoll_min) + ".." +
             std::to_string(ncoll_max);
-    if (vm.count("threads") && run.nthreads < 1)
-        return "mistflut: error: --threads " + std::to_string(run.nthreads) + " must be at least 1";
-    if (vm.count("threads") && run.nthreads > max_threads)  // each a real thread
+    if (vm.count("threads") && (run.nthreads < 1 || run.nthreads > max_threads))  // real threads
         return "mistflut: error: --threads " + std::to_string(run.nthreads) +
             " is outside the allowed range 1.." + std::to_string(max_threads);
     return "";

@@ -6,6 +6,7 @@
 #include "failure.hpp"
 #include "listing.hpp"
 #include "files.hpp"
+#include "interrupt.hpp"
 #include "parallel.hpp"
 #include "plots.hpp"
 #include "progress.hpp"
@@ -198,6 +199,7 @@ int run_or_throw(const RunOptions& opt, ProgressReporter* progress, std::vector<
     // Fail before computing, not after.
     if (!opt.csv_dir.empty()) make_output_dir(opt.csv_dir, "--csv", made);
     if (!opt.plot_dir.empty()) make_output_dir(opt.plot_dir, "--plot", made);
+    remove_dirs_on_stop(made);  // a SIGTERM before the outputs are in place
     if (!opt.listing_path.empty()) check_listing_dir(opt.listing_path);
     InputFiles inputs;
     const std::vector<Case> cases = read_cases(opt, inputs, messages);
@@ -227,6 +229,7 @@ int run_or_throw(const RunOptions& opt, ProgressReporter* progress, std::vector<
     }
     write_all(files);
     made.clear();  // the directories now hold the outputs
+    keep_dirs_on_stop();
     std::ostream& out = opt.out ? *opt.out : std::cout;
     if (opt.listing_path.empty() && !(out << listing << std::flush))
         throw BadInput{"<stdout>: error: writing the listing failed: " +
@@ -275,6 +278,7 @@ RunResult run_decks(const RunOptions& opt)
     progress_install(nullptr);
     if (progress) progress->finish();
     remove_made_dirs(made);
+    keep_dirs_on_stop();
     return res;
 }
 

@@ -61,7 +61,7 @@ do for [ext in "png svg"] {
 )GP";
 
 // Monte Carlo: histogram of the least damping of the samples, zero and the
-// tuned value marked.
+// tuned value marked; the tuned value's label on its side of zero (TUNED_SIDE).
 const char* const montecarlo_plot = R"GP(
 mc = '%{PRE}montecarlo.csv'
 tuned = %{TUNED}
@@ -88,7 +88,7 @@ set key top right
 set arrow 1 from 0, graph 0 to 0, graph 1 nohead front dt 2 lw 2 lc rgb "#c00000"
 set arrow 2 from tuned, graph 0 to tuned, graph 1 nohead front lw 2 lc rgb "#404040"
 set label 1 "flutter | stable" at 0, graph 0.96 center front font ",9" tc rgb "#c00000"
-set label 2 sprintf("tuned blades: %.4g", tuned) at tuned, graph 0.90 left offset char 0.5,0 front font ",9"
+set label 2 sprintf("tuned blades: %.4g", tuned) at tuned, graph 0.90 %{TUNED_SIDE} front font ",9"
 do for [ext in "png svg"] {
     eval term_cmd(ext)
     set output out.".".ext
@@ -154,6 +154,9 @@ std::map<std::string, std::string> study_plot_scripts(const Case& c, const Studi
     }
     if (st.have_monte_carlo) {
         v["TUNED"] = number(st.monte_carlo.tuned.min_damping);
+        // The tuned label runs away from the zero line, never across it.
+        v["TUNED_SIDE"] = st.monte_carlo.tuned.min_damping < 0.0 ? "right offset char -0.5,0"
+                                                                 : "left offset char 0.5,0";
         add("montecarlo", "Monte Carlo histogram of the least damping", montecarlo_plot);
     }
     return scripts;

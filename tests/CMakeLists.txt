@@ -112,6 +112,13 @@ add_test(NAME docs.references COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/doc_refs.sh
 add_test(NAME docs.references.selftest COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/doc_refs.sh --selftest)
 set_tests_properties(docs.references docs.references.selftest PROPERTIES LABELS docs SKIP_RETURN_CODE 77)
 
+# A run stopped by SIGTERM removes the empty output directories it created
+# (src/interrupt.hpp; run_faults.sh says why each expectation holds).
+add_test(NAME badinput.stopped_by_sigterm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks/run_faults.sh
+                 $<TARGET_FILE:mistflut> ${CMAKE_CURRENT_SOURCE_DIR} stopped_by_sigterm)
+set_tests_properties(badinput.stopped_by_sigterm PROPERTIES LABELS badinput TIMEOUT 300)
+
 # Test files split along their test groups (each under the 600 lines of style.code_size).
 mf_test(test_plots_drawn mf_run)
 mf_test(test_deck_catalogue mf_deck)

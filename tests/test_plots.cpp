@@ -214,6 +214,30 @@ TEST(Plots, StudyPicturesDrawTheStudyTables)
     expect_sum(mc, "sum_damping", sum_mc, 0.04);
 }
 
+// Expected: the Monte Carlo histogram's "tuned blades" label starts at the
+// tuned line and runs away from the zero line (the user review found it
+// across that line in reference_cases/pictures): right-aligned, ending half a
+// character left of the tuned line, when the tuned damping is below zero;
+// left-aligned after it otherwise.
+TEST(Plots, TunedLabelStaysOnItsSideOfZero)
+{
+    Case c;
+    c.number = 4;
+    c.title = "MONTE CARLO";
+    c.nblade = 12;
+    c.nmc = 10;
+    Studies st;
+    st.have_monte_carlo = true;
+    const std::string at = "at tuned, graph 0.90 ";
+    for (double tuned : {-0.0012, 0.0, 0.0035}) {
+        st.monte_carlo.tuned.min_damping = tuned;
+        const std::string script = study_plot_scripts(c, st).at("case04_montecarlo.gp");
+        const std::string side = tuned < 0 ? "right offset char -0.5,0" : "left offset char 0.5,0";
+        EXPECT_NE(script.find(at + side + " front"), std::string::npos) << tuned;
+        EXPECT_EQ(script.find("%{"), std::string::npos);
+    }
+}
+
 namespace {
 
 // Sum and count of a named column of a CSV table (header row first).

@@ -332,9 +332,11 @@ TEST(NamelistArrays, TwoDimensionalElementFillAsGfortran)
 TEST(NamelistArrays, SubscriptErrors)
 {
     EXPECT_EQ(error_of("&CASE GAMMA(11)=1 /"),
-              "t.nml:1:13: error: subscript 11 of 'GAMMA' is outside its bounds 1:10");
+              "t.nml:1:13: error: subscript 11 of 'GAMMA' is outside its bounds 1:10; allowed 1 <= "
+              "subscript <= 10");
     EXPECT_EQ(error_of("&CASE ASUP(1, 0)=1 /"),
-              "t.nml:1:15: error: subscript 0 of 'ASUP' is outside its bounds 1:3");
+              "t.nml:1:15: error: subscript 0 of 'ASUP' is outside its bounds 1:3; allowed 1 <= "
+              "subscript <= 3");
     EXPECT_EQ(error_of("&CASE ASUP(1)=1 /"),
               "t.nml:1:11: error: 'ASUP' has 2 dimension(s) but 1 subscript(s) were given");
     EXPECT_EQ(error_of("&CASE X(1)=1 /"),

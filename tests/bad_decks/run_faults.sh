@@ -394,10 +394,10 @@ options)
     stderr_is $'mistflut: error: unrecognised option \'--bogus\'\n(mistflut --help lists the options)'
     no_stdout
     run 2 --threads 0 good.deck
-    stderr_is "mistflut: error: --threads 0 must be at least 1"
+    stderr_is "mistflut: error: --threads 0 is outside the allowed range 1..1024"
     no_stdout
     run 2 --threads -3 good.deck
-    stderr_is "mistflut: error: --threads -3 must be at least 1"
+    stderr_is "mistflut: error: --threads -3 is outside the allowed range 1..1024"
     # Above max_threads (1024, main.cpp): refused. 100000 threads with
     # NMC = 200000 used to abort (std::thread threw, "terminate called").
     run 2 --threads 100000 good.deck
@@ -411,6 +411,10 @@ options)
     stderr_is "mistflut: error: --ncoll 51 is outside the allowed range 2..50"
     run 2
     stderr_is "mistflut: error: no deck given (mistflut --help)"
+    # Standard input can be read once: a second '-' would read an empty deck.
+    run 2 - good.deck -
+    stderr_is "mistflut: error: standard input (-) is given 2 times; allowed '-' once among the decks (standard input can be read only once)"
+    no_stdout
     run 2 -o
     stderr_has "'--listing' is missing"
     run 2 missing.deck
@@ -424,6 +428,32 @@ options)
     grep -q "END OF LISTING, 1 CASE" out.txt || bad "good run has no complete listing"
     run 0 --threads 1024 --ncoll 50 good.deck
     grep -q "END OF LISTING, 1 CASE" out.txt || bad "good run has no complete listing"
+    ;;
+stopped_by_sigterm)
+    # A SIGTERM (a batch system's time limit) while the cases are computed: the
+    # run ends by the signal (status 128 + 15 from the shell), and the --csv
+    # directory and its parent that mistflut created are gone again (they were
+    # empty: tables are written only once every case is computed), while the
+    # directory that existed before the run is kept. 10^7 Monte Carlo samples
+    # of 12 blades on one thread take minutes: the signal comes first.
+    cat >long.deck <<'EOF'
+TWELVE BLADES, TEN MILLION MONTE CARLO SAMPLES
+&CASE NBLADE = 12, FREF = 100., IAERO = 2, RFREQ = 1.5, AMU = 0.8,
+      CMETA = 12*(0.1,-0.05), NMC = 10000000, SIGMAF = 0.01 /
+EOF
+    mkdir pre
+    "$bin" --threads 1 -q --csv pre/made/tables long.deck >out.txt 2>err.txt </dev/null &
+    pid=$!
+    for _ in $(seq 100); do [ -d pre/made/tables ] && break; sleep 0.1; done
+    [ -d pre/made/tables ] || bad "--csv pre/made/tables was not created within 10 s"
+    sleep 0.5
+    kill -TERM "$pid"
+    wait "$pid"
+    rc=$?
+    [ "$rc" = 143 ] || bad "exit status $rc, expected 143 (ended by SIGTERM)"
+    [ ! -e pre/made ] || bad "pre/made left behind: $(ls -R pre | head -5 | tr '\n' ' ')"
+    empty_dir pre
+    no_stdout
     ;;
 large_wheel)
     # NBLADE = 1000, no coupling (IAERO = 0, IMECH = 0): Z is diagonal, so every
