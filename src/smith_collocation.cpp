@@ -11,36 +11,46 @@
 namespace mistflut {
 namespace smith_detail {
 
+// The pivot is the largest |a_ik|^2 (the same choice as the largest modulus, without a hypot
+// per candidate); the eliminations in real arithmetic, the same products and sums as the
+// complex operators (no NaN recovery branch per product: a non-finite pivot stops the solve).
 void lu_solve(std::vector<cplx>& a, int n, std::vector<cplx>& b, int nrhs, double beta)
 {
-    std::vector<int> piv(n);
     for (int k = 0; k < n; ++k) {
         int p = k;
-        double best = std::abs(a[k * n + k]);
-        for (int i = k + 1; i < n; ++i)
-            if (std::abs(a[i * n + k]) > best) {
-                best = std::abs(a[i * n + k]);
+        double best = std::norm(a[size_t(k) * n + k]);
+        for (int i = k + 1; i < n; ++i) {
+            const double m = std::norm(a[size_t(i) * n + k]);
+            if (m > best) {
+                best = m;
                 p = i;
             }
+        }
         if (!(best > 0.0) || !std::isfinite(best))
             throw NumericalFailure("smith_coefficients: singular collocation matrix at " +
                                    phase_text(beta));
         if (p != k) {
-            for (int j = 0; j < n; ++j) std::swap(a[k * n + j], a[p * n + j]);
+            for (int j = 0; j < n; ++j) std::swap(a[size_t(k) * n + j], a[size_t(p) * n + j]);
             for (int r = 0; r < nrhs; ++r) std::swap(b[k * nrhs + r], b[p * nrhs + r]);
         }
+        const cplx* ak = &a[size_t(k) * n];
         for (int i = k + 1; i < n; ++i) {
-            const cplx l = a[i * n + k] / a[k * n + k];
-            a[i * n + k] = l;
-            for (int j = k + 1; j < n; ++j) a[i * n + j] -= l * a[k * n + j];
+            cplx* ai = &a[size_t(i) * n];
+            const cplx l = ai[k] / ak[k];
+            ai[k] = l;
+            const double lr = l.real(), li = l.imag();
+            for (int j = k + 1; j < n; ++j) {
+                const double ur = ak[j].real(), ui = ak[j].imag();
+                ai[j] = cplx(ai[j].real() - (lr * ur - li * ui), ai[j].imag() - (lr * ui + li * ur));
+            }
             for (int r = 0; r < nrhs; ++r) b[i * nrhs + r] -= l * b[k * nrhs + r];
         }
     }
     for (int k = n - 1; k >= 0; --k)
         for (int r = 0; r < nrhs; ++r) {
             cplx s = b[k * nrhs + r];
-            for (int j = k + 1; j < n; ++j) s -= a[k * n + j] * b[j * nrhs + r];
-            b[k * nrhs + r] = s / a[k * n + k];
+            for (int j = k + 1; j < n; ++j) s -= a[size_t(k) * n + j] * b[j * nrhs + r];
+            b[k * nrhs + r] = s / a[size_t(k) * n + k];
         }
 }
 

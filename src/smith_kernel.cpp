@@ -197,9 +197,11 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
 // The explicit modes' part of Kr(x) on side (0: x > 0, 1: x < 0).
 [[gnu::always_inline]] inline cplx explicit_sum(const Flow& f, double x, int side)
 {
-    cplx small[2 * kDoubleTail];
-    std::vector<cplx> large(f.modes.size() > 2 * kDoubleTail ? f.modes.size() : 0);
-    cplx* phase = large.empty() ? small : large.data();
+    // one buffer per thread, grown to the largest mode count seen (not zeroed per sample:
+    // cutoff_phases writes every entry)
+    static thread_local std::vector<cplx> buffer;
+    if (buffer.size() < f.modes.size()) buffer.resize(f.modes.size());
+    cplx* phase = buffer.data();
     cutoff_phases(f, x, phase);
     cplx sum = 0.0;
     for (size_t i = 0; i < f.modes.size(); ++i) {

@@ -47,14 +47,25 @@ inline std::complex<double> poly_at(const std::vector<std::complex<double>>& c, 
 {
     const size_t n = c.size();
     const double x2 = x * x, x4 = x2 * x2;
-    cplx e[4] = {0.0, 0.0, 0.0, 0.0};
     size_t top = n - n % 4;  // c[top..n) first, then the full groups of four
-    for (size_t r = 0; top + r < n; ++r) e[r] = c[top + r];
-    double r0 = e[0].real(), r1 = e[1].real(), r2 = e[2].real(), r3 = e[3].real();
-    double i0 = e[0].imag(), i1 = e[1].imag(), i2 = e[2].imag(), i3 = e[3].imag();
+    const cplx* g = c.data() + top;
+    double r0 = 0.0, r1 = 0.0, r2 = 0.0, r3 = 0.0, i0 = 0.0, i1 = 0.0, i2 = 0.0, i3 = 0.0;
+    switch (n % 4) {  // the partial group, without a copy through memory
+    case 3:
+        r2 = g[2].real(), i2 = g[2].imag();
+        [[fallthrough]];
+    case 2:
+        r1 = g[1].real(), i1 = g[1].imag();
+        [[fallthrough]];
+    case 1:
+        r0 = g[0].real(), i0 = g[0].imag();
+        break;
+    default:
+        break;
+    }
     while (top > 0) {
         top -= 4;
-        const cplx* g = &c[top];
+        g = c.data() + top;
         r0 = r0 * x4 + g[0].real();
         r1 = r1 * x4 + g[1].real();
         r2 = r2 * x4 + g[2].real();
