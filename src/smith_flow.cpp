@@ -246,17 +246,21 @@ struct TailInX {
 // kDropBelow of the largest left out (at large N only the first few j count), and trailing
 // powers of x likewise.
 [[gnu::always_inline]] inline void direct_sum_polynomials(const Flow& f, const TailInX& t,
-                                                          std::vector<std::vector<cplx>>& G)
+                                                          TailSums& G)
 {
     const int J = f.jt;
-    G.assign(size_t(std::max(f.n1, kDirectTerms) + 1), std::vector<cplx>());
+    const size_t count = size_t(std::max(f.n1, kDirectTerms) + 1);
+    G.c.clear();
+    G.c.reserve(count * size_t(J + 1));
+    G.at.assign(1, 0);  // G_0: empty (never used)
+    G.at.push_back(0);
     double amax[kTailOrder + 1];  // max_d |a[j][d]| (|x| <= 1)
     for (int j = 0; j <= J; ++j) {
         amax[j] = 0.0;
         for (int d = 0; d <= j; ++d)
             amax[j] = std::max(amax[j], std::abs(t.ar[j][d]) + std::abs(t.ai[j][d]));
     }
-    for (size_t N = 1; N < G.size(); ++N) {
+    for (size_t N = 1; N < count; ++N) {
         double gr[kTailOrder + 1] = {}, gi[kTailOrder + 1] = {};
         const double r = 1.0 / (f.h * double(N));
         double bmax = 0.0, rj = 1.0, bj[kTailOrder + 1];
@@ -279,8 +283,8 @@ struct TailInX {
         for (int d = 0; d <= J; ++d) big = std::max(big, std::abs(gr[d]) + std::abs(gi[d]));
         int deg = J;
         while (deg > 0 && std::abs(gr[deg]) + std::abs(gi[deg]) < kDropBelow * big) --deg;
-        G[N].resize(size_t(deg + 1));
-        for (int d = 0; d <= deg; ++d) G[N][size_t(d)] = cplx(gr[d], gi[d]);
+        for (int d = 0; d <= deg; ++d) G.c.push_back(cplx(gr[d], gi[d]));
+        G.at.push_back(G.c.size());
     }
 }
 

@@ -242,15 +242,15 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
     const cplx q = std::polar(aq, wraw.imag());
     cplx acc = 0.0;
     *pole = 0.0;
-    const std::vector<std::vector<cplx>>& G = f.gpoly[side][si];
+    const TailSums& G = f.gpoly[side][si];
     const bool shifted = std::abs(wraw.imag()) >= pi;
     if (f.n1 <= kDoubleTail && (aq < kDirectQ || (shifted && aq < kShiftedDirectQ))) {
         // sum_{N >= n1} q^N G_N(x) directly, and the log|x| part of the Li_j (also where
         // the expansion would need a 2 pi i shift, a slow path, while |q| < kShiftedDirectQ)
         cplx qn = q;
         for (int N = 1; N < f.n1; ++N) qn *= q;
-        for (size_t N = size_t(f.n1); N < G.size(); ++N) {
-            acc += qn * poly_at(G[N], x);
+        for (size_t N = size_t(f.n1); N < G.count(); ++N) {
+            acc += qn * G(N, x);
             if (std::norm(qn) < kDirectStop) break;
             qn *= q;
         }
@@ -260,7 +260,7 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
         acc = poly_at(f.zpoly[side][si], x);
         cplx qn = q;
         for (int N = 1; N < f.n1; ++N) {
-            acc -= qn * poly_at(G[size_t(N)], x);
+            acc -= qn * G(size_t(N), x);
             qn *= q;
         }
         *pole = -1.0 / wraw;

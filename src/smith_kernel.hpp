@@ -41,6 +41,15 @@ constexpr int kDoubleTail = 32;
 using KernelZeta = ZetaTable<-kLiTerms, kTailOrder + 1>;
 const KernelZeta& zeta();
 
+// The polynomials G_N, N < count(), in one array: G_N's coefficients are c[at[N] .. at[N + 1])
+// (one allocation per side and direction instead of one per N).
+struct TailSums {
+    std::vector<cplx> c;
+    std::vector<size_t> at;
+    size_t count() const { return at.empty() ? 0 : at.size() - 1; }
+    cplx operator()(size_t N, double x) const { return poly_at(&c[at[N]], at[N + 1] - at[N], x); }
+};
+
 // One explicit mode: roots and the two-sided amplitude.
 struct Mode {
     double u = 0.0, kap = 0.0;
@@ -76,7 +85,7 @@ struct Flow {
     cplx wc[2][2];
     double yc[2] = {0.0, 0.0};
     std::vector<cplx> lpoly[2][2], zpoly[2][2];
-    std::vector<std::vector<cplx>> gpoly[2][2];
+    TailSums gpoly[2][2];
 };
 
 // "beta = ... rad (... deg)" for the messages.

@@ -43,12 +43,11 @@ const GaussRule& gauss_cached(int n);
 
 // sum_n c_n x^n, by four interleaved Horner chains in x^4 (sum_r x^r P_r(x^4)): a quarter of
 // the latency of one chain. Needs c non-empty.
-inline std::complex<double> poly_at(const std::vector<std::complex<double>>& c, double x)
+inline std::complex<double> poly_at(const std::complex<double>* c, size_t n, double x)
 {
-    const size_t n = c.size();
     const double x2 = x * x, x4 = x2 * x2;
     size_t top = n - n % 4;  // c[top..n) first, then the full groups of four
-    const cplx* g = c.data() + top;
+    const cplx* g = c + top;
     double r0 = 0.0, r1 = 0.0, r2 = 0.0, r3 = 0.0, i0 = 0.0, i1 = 0.0, i2 = 0.0, i3 = 0.0;
     switch (n % 4) {  // the partial group, without a copy through memory
     case 3:
@@ -65,7 +64,7 @@ inline std::complex<double> poly_at(const std::vector<std::complex<double>>& c, 
     }
     while (top > 0) {
         top -= 4;
-        g = c.data() + top;
+        g = c + top;
         r0 = r0 * x4 + g[0].real();
         r1 = r1 * x4 + g[1].real();
         r2 = r2 * x4 + g[2].real();
@@ -76,6 +75,10 @@ inline std::complex<double> poly_at(const std::vector<std::complex<double>>& c, 
         i3 = i3 * x4 + g[3].imag();
     }
     return cplx((r0 + x * r1) + x2 * (r2 + x * r3), (i0 + x * i1) + x2 * (i2 + x * i3));
+}
+inline std::complex<double> poly_at(const std::vector<std::complex<double>>& c, double x)
+{
+    return poly_at(c.data(), c.size(), x);
 }
 
 // cos(pi j/(2n)), j = 0..4n-1: every cosine of the n-point first-kind Chebyshev transform,
