@@ -293,51 +293,43 @@ std::shared_ptr<const LevelTable> level_table(int N, int np, int nr)
     return std::make_shared<const LevelTable>(build_level_table(N, capP, capR));
 }
 
-// Row i of the kernel's part: sum over the fit coefficients of P, R_+ and R_- (in that order)
-// times the table rows, four columns at a time in registers.
+// Columns j0 .. j0 + W - 1 of one row of the kernel's part: the sum over the fit coefficients
+// of P, R_+ and R_- (in that order, k ascending: the same order for any W) times the table
+// rows base[set] (stride N), W real and W imaginary accumulators in registers.
+template <int W>
+inline void tabulated_columns(const std::vector<cplx>* const coef[3], const double* const base[3],
+                              int N, int j0, cplx* row)
+{
+    double rr[W] = {}, ri[W] = {};
+    for (int set = 0; set < 3; ++set) {
+        const std::vector<cplx>& c = *coef[set];
+        const double* q = base[set] + j0;
+        for (size_t k = 0; k < c.size(); ++k, q += N) {
+            const double cr = c[k].real(), ci = c[k].imag();
+            for (int jj = 0; jj < W; ++jj) {
+                rr[jj] += cr * q[jj];
+                ri[jj] += ci * q[jj];
+            }
+        }
+    }
+    for (int jj = 0; jj < W; ++jj) row[j0 + jj] += cplx(rr[jj], ri[jj]);
+}
+
+// The kernel's part of every row from the table: eight columns at a time (the table's k rows
+// are read once per eight columns, one cache line), then four, then one.
 void kernel_rows_tabulated(const KernelFit& kf, const LevelTable& t, cplx* a, int lda)
 {
     const int N = t.N;
-    const std::vector<cplx>* coef[3] = {&kf.logc.c, &kf.reg[0].c, &kf.reg[1].c};
+    const std::vector<cplx>* const coef[3] = {&kf.logc.c, &kf.reg[0].c, &kf.reg[1].c};
     for (int i = 0; i < N; ++i) {
-        const double* base[3] = {&t.qlog[size_t(i) * t.capP * N],
-                                 &t.qreg[0][size_t(i) * t.capR * N],
-                                 &t.qreg[1][size_t(i) * t.capR * N]};
+        const double* const base[3] = {&t.qlog[size_t(i) * t.capP * N],
+                                       &t.qreg[0][size_t(i) * t.capR * N],
+                                       &t.qreg[1][size_t(i) * t.capR * N]};
         cplx* row = a + size_t(i) * lda;
-        for (int j0 = 0; j0 < N; j0 += 4) {
-            const int nj = std::min(4, N - j0);
-            double rr[4] = {0.0, 0.0, 0.0, 0.0}, ri[4] = {0.0, 0.0, 0.0, 0.0};
-            for (int set = 0; set < 3; ++set) {
-                const std::vector<cplx>& c = *coef[set];
-                const double* q = base[set] + j0;
-                if (nj == 4) {
-                    double r0 = rr[0], r1 = rr[1], r2 = rr[2], r3 = rr[3];
-                    double i0 = ri[0], i1 = ri[1], i2 = ri[2], i3 = ri[3];
-                    for (size_t k = 0; k < c.size(); ++k, q += N) {
-                        const double cr = c[k].real(), ci = c[k].imag();
-                        r0 += cr * q[0];
-                        r1 += cr * q[1];
-                        r2 += cr * q[2];
-                        r3 += cr * q[3];
-                        i0 += ci * q[0];
-                        i1 += ci * q[1];
-                        i2 += ci * q[2];
-                        i3 += ci * q[3];
-                    }
-                    rr[0] = r0, rr[1] = r1, rr[2] = r2, rr[3] = r3;
-                    ri[0] = i0, ri[1] = i1, ri[2] = i2, ri[3] = i3;
-                } else {
-                    for (size_t k = 0; k < c.size(); ++k, q += N) {
-                        const double cr = c[k].real(), ci = c[k].imag();
-                        for (int jj = 0; jj < nj; ++jj) {
-                            rr[jj] += cr * q[jj];
-                            ri[jj] += ci * q[jj];
-                        }
-                    }
-                }
-            }
-            for (int jj = 0; jj < nj; ++jj) row[j0 + jj] += cplx(rr[jj], ri[jj]);
-        }
+        int j0 = 0;
+        for (; j0 + 8 <= N; j0 += 8) tabulated_columns<8>(coef, base, N, j0, row);
+        for (; j0 + 4 <= N; j0 += 4) tabulated_columns<4>(coef, base, N, j0, row);
+        for (; j0 < N; ++j0) tabulated_columns<1>(coef, base, N, j0, row);
     }
 }
 

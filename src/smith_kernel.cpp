@@ -184,7 +184,9 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
     const double rate1 = f.h * f.sx / f.a2;
     const cplx step = std::polar(1.0, rate1 * x), back = std::conj(step);
     for (int k = 0; k <= c; ++k) {
-        if (k % kPhaseRestart == 0) {
+        if (k == 0) {
+            phase[c] = std::polar(1.0, rate0 * x);
+        } else if (k % kPhaseRestart == 0) {
             phase[c + k] = std::polar(1.0, (rate0 + k * rate1) * x);
             phase[c - k] = std::polar(1.0, (rate0 - k * rate1) * x);
         } else {
