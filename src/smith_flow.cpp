@@ -152,6 +152,13 @@ void explicit_modes(Flow& f)
     for (int n = -(f.n1 - 1); n <= f.n1 - 1; ++n) f.modes.push_back(explicit_mode(f, n, at_limit));
 }
 
+// a b as the complex operator computes it for finite operands, without its NaN-recovery call
+// (the compiler emits a library call for these products otherwise).
+inline cplx times(cplx a, cplx b)
+{
+    return cplx(a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real());
+}
+
 // f.ta, f.te, f.fy for tail direction sigma (si = 0: +, 1: -): the Taylor coefficients of the
 // amplitudes and of eps from a Cauchy contour of radius 1/(h n1), then the weights F_j(y).
 void tail_coefficients(Flow& f, int si)
@@ -191,12 +198,12 @@ void tail_coefficients(Flow& f, int si)
     for (int n = 1; n <= f.jt; ++n)
         for (int k = 1; k <= n; ++k)
             for (int d = 1; d <= n - k + 1; ++d)
-                E[n][d] += double(k) * f.te[si][k] * E[n - k][d - 1] / double(n);
+                E[n][d] += times(double(k) * f.te[si][k], E[n - k][d - 1]) / double(n);
     for (int side = 0; side < 2; ++side)
         for (int j = 0; j <= f.jt; ++j)
             for (int d = 0; d <= j; ++d) {
                 cplx acc = 0.0;
-                for (int k = 0; k <= j - d; ++k) acc += f.ta[side][si][k] * E[j - k][d];
+                for (int k = 0; k <= j - d; ++k) acc += times(f.ta[side][si][k], E[j - k][d]);
                 f.fy[side][si][j][d] = acc;
             }
 }
