@@ -41,7 +41,8 @@ void lu_solve(std::vector<cplx>& a, int n, std::vector<cplx>& b, int nrhs, doubl
             const double lr = l.real(), li = l.imag();
             for (int j = k + 1; j < n; ++j) {
                 const double ur = ak[j].real(), ui = ak[j].imag();
-                ai[j] = cplx(ai[j].real() - (lr * ur - li * ui), ai[j].imag() - (lr * ui + li * ur));
+                ai[j] =
+                    cplx(ai[j].real() - (lr * ur - li * ui), ai[j].imag() - (lr * ui + li * ur));
             }
             for (int r = 0; r < nrhs; ++r) b[i * nrhs + r] -= l * b[k * nrhs + r];
         }

@@ -156,7 +156,8 @@ void explicit_modes(Flow& f)
 // (the compiler emits a library call for these products otherwise).
 inline cplx times(cplx a, cplx b)
 {
-    return cplx(a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real());
+    return cplx(a.real() * b.real() - a.imag() * b.imag(),
+                a.real() * b.imag() + a.imag() * b.real());
 }
 
 // f.ta, f.te, f.fy for tail direction sigma (si = 0: +, 1: -): the Taylor coefficients of the

@@ -41,8 +41,8 @@ GaussRule gauss_legendre(int n);
 constexpr int kMaxGauss = 768;
 const GaussRule& gauss_cached(int n);
 
-// sum_n c_n x^n, by four interleaved Horner chains in x^4 (sum_r x^r P_r(x^4)): a quarter of
-// the latency of one chain. Needs c non-empty.
+// sum_{k<n} c_k x^k, by four interleaved Horner chains in x^4 (sum_r x^r P_r(x^4)): a quarter
+// of the latency of one chain (0 for n = 0).
 inline std::complex<double> poly_at(const std::complex<double>* c, size_t n, double x)
 {
     const double x2 = x * x, x4 = x2 * x2;
@@ -50,17 +50,10 @@ inline std::complex<double> poly_at(const std::complex<double>* c, size_t n, dou
     const cplx* g = c + top;
     double r0 = 0.0, r1 = 0.0, r2 = 0.0, r3 = 0.0, i0 = 0.0, i1 = 0.0, i2 = 0.0, i3 = 0.0;
     switch (n % 4) {  // the partial group, without a copy through memory
-    case 3:
-        r2 = g[2].real(), i2 = g[2].imag();
-        [[fallthrough]];
-    case 2:
-        r1 = g[1].real(), i1 = g[1].imag();
-        [[fallthrough]];
-    case 1:
-        r0 = g[0].real(), i0 = g[0].imag();
-        break;
-    default:
-        break;
+        case 3: r2 = g[2].real(), i2 = g[2].imag(); [[fallthrough]];
+        case 2: r1 = g[1].real(), i1 = g[1].imag(); [[fallthrough]];
+        case 1: r0 = g[0].real(), i0 = g[0].imag(); break;
+        default: break;
     }
     while (top > 0) {
         top -= 4;
@@ -76,6 +69,7 @@ inline std::complex<double> poly_at(const std::complex<double>* c, size_t n, dou
     }
     return cplx((r0 + x * r1) + x2 * (r2 + x * r3), (i0 + x * i1) + x2 * (i2 + x * i3));
 }
+// The same for the coefficients of a vector.
 inline std::complex<double> poly_at(const std::vector<std::complex<double>>& c, double x)
 {
     return poly_at(c.data(), c.size(), x);
