@@ -38,7 +38,7 @@ target_include_directories(mf_smith PUBLIC src)
 # are then unrolled and vectorised lane by lane; no reassociation (no fast math, no FMA), so
 # the results are the same bits as at -O2 (checked over 214 coefficient sets), 6 % fewer
 # instructions.
-target_compile_options(mf_smith PRIVATE $<$<CONFIG:RelWithDebInfo,Release>:-O3>)
+target_compile_options(mf_smith PRIVATE $<$<OR:$<CONFIG:RelWithDebInfo>,$<CONFIG:Release>>:-O3>)
 
 add_library(mf_ring STATIC src/ring.cpp)
 target_include_directories(mf_ring PUBLIC src)
