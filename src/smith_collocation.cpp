@@ -11,36 +11,47 @@
 namespace mistflut {
 namespace smith_detail {
 
+// The pivot is the largest |a_ik|^2 (the same choice as the largest modulus, without a hypot
+// per candidate); the eliminations in real arithmetic, the same products and sums as the
+// complex operators (no NaN recovery branch per product: a non-finite pivot stops the solve).
 void lu_solve(std::vector<cplx>& a, int n, std::vector<cplx>& b, int nrhs, double beta)
 {
-    std::vector<int> piv(n);
     for (int k = 0; k < n; ++k) {
         int p = k;
-        double best = std::abs(a[k * n + k]);
-        for (int i = k + 1; i < n; ++i)
-            if (std::abs(a[i * n + k]) > best) {
-                best = std::abs(a[i * n + k]);
+        double best = std::norm(a[size_t(k) * n + k]);
+        for (int i = k + 1; i < n; ++i) {
+            const double m = std::norm(a[size_t(i) * n + k]);
+            if (m > best) {
+                best = m;
                 p = i;
             }
+        }
         if (!(best > 0.0) || !std::isfinite(best))
             throw NumericalFailure("smith_coefficients: singular collocation matrix at " +
                                    phase_text(beta));
         if (p != k) {
-            for (int j = 0; j < n; ++j) std::swap(a[k * n + j], a[p * n + j]);
+            for (int j = 0; j < n; ++j) std::swap(a[size_t(k) * n + j], a[size_t(p) * n + j]);
             for (int r = 0; r < nrhs; ++r) std::swap(b[k * nrhs + r], b[p * nrhs + r]);
         }
+        const cplx* ak = &a[size_t(k) * n];
         for (int i = k + 1; i < n; ++i) {
-            const cplx l = a[i * n + k] / a[k * n + k];
-            a[i * n + k] = l;
-            for (int j = k + 1; j < n; ++j) a[i * n + j] -= l * a[k * n + j];
+            cplx* ai = &a[size_t(i) * n];
+            const cplx l = ai[k] / ak[k];
+            ai[k] = l;
+            const double lr = l.real(), li = l.imag();
+            for (int j = k + 1; j < n; ++j) {
+                const double ur = ak[j].real(), ui = ak[j].imag();
+                ai[j] =
+                    cplx(ai[j].real() - (lr * ur - li * ui), ai[j].imag() - (lr * ui + li * ur));
+            }
             for (int r = 0; r < nrhs; ++r) b[i * nrhs + r] -= l * b[k * nrhs + r];
         }
     }
     for (int k = n - 1; k >= 0; --k)
         for (int r = 0; r < nrhs; ++r) {
             cplx s = b[k * nrhs + r];
-            for (int j = k + 1; j < n; ++j) s -= a[k * n + j] * b[j * nrhs + r];
-            b[k * nrhs + r] = s / a[k * n + k];
+            for (int j = k + 1; j < n; ++j) s -= a[size_t(k) * n + j] * b[j * nrhs + r];
+            b[k * nrhs + r] = s / a[size_t(k) * n + k];
         }
 }
 
@@ -283,51 +294,43 @@ std::shared_ptr<const LevelTable> level_table(int N, int np, int nr)
     return std::make_shared<const LevelTable>(build_level_table(N, capP, capR));
 }
 
-// Row i of the kernel's part: sum over the fit coefficients of P, R_+ and R_- (in that order)
-// times the table rows, four columns at a time in registers.
+// Columns j0 .. j0 + W - 1 of one row of the kernel's part: the sum over the fit coefficients
+// of P, R_+ and R_- (in that order, k ascending: the same order for any W) times the table
+// rows base[set] (stride N), W real and W imaginary accumulators in registers.
+template <int W>
+inline void tabulated_columns(const std::vector<cplx>* const coef[3], const double* const base[3],
+                              int N, int j0, cplx* row)
+{
+    double rr[W] = {}, ri[W] = {};
+    for (int set = 0; set < 3; ++set) {
+        const std::vector<cplx>& c = *coef[set];
+        const double* q = base[set] + j0;
+        for (size_t k = 0; k < c.size(); ++k, q += N) {
+            const double cr = c[k].real(), ci = c[k].imag();
+            for (int jj = 0; jj < W; ++jj) {
+                rr[jj] += cr * q[jj];
+                ri[jj] += ci * q[jj];
+            }
+        }
+    }
+    for (int jj = 0; jj < W; ++jj) row[j0 + jj] += cplx(rr[jj], ri[jj]);
+}
+
+// The kernel's part of every row from the table: eight columns at a time (the table's k rows
+// are read once per eight columns, one cache line), then four, then one.
 void kernel_rows_tabulated(const KernelFit& kf, const LevelTable& t, cplx* a, int lda)
 {
     const int N = t.N;
-    const std::vector<cplx>* coef[3] = {&kf.logc.c, &kf.reg[0].c, &kf.reg[1].c};
+    const std::vector<cplx>* const coef[3] = {&kf.logc.c, &kf.reg[0].c, &kf.reg[1].c};
     for (int i = 0; i < N; ++i) {
-        const double* base[3] = {&t.qlog[size_t(i) * t.capP * N],
-                                 &t.qreg[0][size_t(i) * t.capR * N],
-                                 &t.qreg[1][size_t(i) * t.capR * N]};
+        const double* const base[3] = {&t.qlog[size_t(i) * t.capP * N],
+                                       &t.qreg[0][size_t(i) * t.capR * N],
+                                       &t.qreg[1][size_t(i) * t.capR * N]};
         cplx* row = a + size_t(i) * lda;
-        for (int j0 = 0; j0 < N; j0 += 4) {
-            const int nj = std::min(4, N - j0);
-            double rr[4] = {0.0, 0.0, 0.0, 0.0}, ri[4] = {0.0, 0.0, 0.0, 0.0};
-            for (int set = 0; set < 3; ++set) {
-                const std::vector<cplx>& c = *coef[set];
-                const double* q = base[set] + j0;
-                if (nj == 4) {
-                    double r0 = rr[0], r1 = rr[1], r2 = rr[2], r3 = rr[3];
-                    double i0 = ri[0], i1 = ri[1], i2 = ri[2], i3 = ri[3];
-                    for (size_t k = 0; k < c.size(); ++k, q += N) {
-                        const double cr = c[k].real(), ci = c[k].imag();
-                        r0 += cr * q[0];
-                        r1 += cr * q[1];
-                        r2 += cr * q[2];
-                        r3 += cr * q[3];
-                        i0 += ci * q[0];
-                        i1 += ci * q[1];
-                        i2 += ci * q[2];
-                        i3 += ci * q[3];
-                    }
-                    rr[0] = r0, rr[1] = r1, rr[2] = r2, rr[3] = r3;
-                    ri[0] = i0, ri[1] = i1, ri[2] = i2, ri[3] = i3;
-                } else {
-                    for (size_t k = 0; k < c.size(); ++k, q += N) {
-                        const double cr = c[k].real(), ci = c[k].imag();
-                        for (int jj = 0; jj < nj; ++jj) {
-                            rr[jj] += cr * q[jj];
-                            ri[jj] += ci * q[jj];
-                        }
-                    }
-                }
-            }
-            for (int jj = 0; jj < nj; ++jj) row[j0 + jj] += cplx(rr[jj], ri[jj]);
-        }
+        int j0 = 0;
+        for (; j0 + 8 <= N; j0 += 8) tabulated_columns<8>(coef, base, N, j0, row);
+        for (; j0 + 4 <= N; j0 += 4) tabulated_columns<4>(coef, base, N, j0, row);
+        for (; j0 < N; ++j0) tabulated_columns<1>(coef, base, N, j0, row);
     }
 }
 

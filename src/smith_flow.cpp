@@ -152,6 +152,14 @@ void explicit_modes(Flow& f)
     for (int n = -(f.n1 - 1); n <= f.n1 - 1; ++n) f.modes.push_back(explicit_mode(f, n, at_limit));
 }
 
+// a b as the complex operator computes it for finite operands, without its NaN-recovery call
+// (the compiler emits a library call for these products otherwise).
+inline cplx times(cplx a, cplx b)
+{
+    return cplx(a.real() * b.real() - a.imag() * b.imag(),
+                a.real() * b.imag() + a.imag() * b.real());
+}
+
 // f.ta, f.te, f.fy for tail direction sigma (si = 0: +, 1: -): the Taylor coefficients of the
 // amplitudes and of eps from a Cauchy contour of radius 1/(h n1), then the weights F_j(y).
 void tail_coefficients(Flow& f, int si)
@@ -191,12 +199,12 @@ void tail_coefficients(Flow& f, int si)
     for (int n = 1; n <= f.jt; ++n)
         for (int k = 1; k <= n; ++k)
             for (int d = 1; d <= n - k + 1; ++d)
-                E[n][d] += double(k) * f.te[si][k] * E[n - k][d - 1] / double(n);
+                E[n][d] += times(double(k) * f.te[si][k], E[n - k][d - 1]) / double(n);
     for (int side = 0; side < 2; ++side)
         for (int j = 0; j <= f.jt; ++j)
             for (int d = 0; d <= j; ++d) {
                 cplx acc = 0.0;
-                for (int k = 0; k <= j - d; ++k) acc += f.ta[side][si][k] * E[j - k][d];
+                for (int k = 0; k <= j - d; ++k) acc += times(f.ta[side][si][k], E[j - k][d]);
                 f.fy[side][si][j][d] = acc;
             }
 }
@@ -246,17 +254,21 @@ struct TailInX {
 // kDropBelow of the largest left out (at large N only the first few j count), and trailing
 // powers of x likewise.
 [[gnu::always_inline]] inline void direct_sum_polynomials(const Flow& f, const TailInX& t,
-                                                          std::vector<std::vector<cplx>>& G)
+                                                          TailSums& G)
 {
     const int J = f.jt;
-    G.assign(size_t(std::max(f.n1, kDirectTerms) + 1), std::vector<cplx>());
+    const size_t count = size_t(std::max(f.n1, kDirectTerms) + 1);
+    G.c.clear();
+    G.c.reserve(count * size_t(J + 1));
+    G.at.assign(1, 0);  // G_0: empty (never used)
+    G.at.push_back(0);
     double amax[kTailOrder + 1];  // max_d |a[j][d]| (|x| <= 1)
     for (int j = 0; j <= J; ++j) {
         amax[j] = 0.0;
         for (int d = 0; d <= j; ++d)
             amax[j] = std::max(amax[j], std::abs(t.ar[j][d]) + std::abs(t.ai[j][d]));
     }
-    for (size_t N = 1; N < G.size(); ++N) {
+    for (size_t N = 1; N < count; ++N) {
         double gr[kTailOrder + 1] = {}, gi[kTailOrder + 1] = {};
         const double r = 1.0 / (f.h * double(N));
         double bmax = 0.0, rj = 1.0, bj[kTailOrder + 1];
@@ -279,8 +291,8 @@ struct TailInX {
         for (int d = 0; d <= J; ++d) big = std::max(big, std::abs(gr[d]) + std::abs(gi[d]));
         int deg = J;
         while (deg > 0 && std::abs(gr[deg]) + std::abs(gi[deg]) < kDropBelow * big) --deg;
-        G[N].resize(size_t(deg + 1));
-        for (int d = 0; d <= deg; ++d) G[N][size_t(d)] = cplx(gr[d], gi[d]);
+        for (int d = 0; d <= deg; ++d) G.c.push_back(cplx(gr[d], gi[d]));
+        G.at.push_back(G.c.size());
     }
 }
 

@@ -184,7 +184,9 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
     const double rate1 = f.h * f.sx / f.a2;
     const cplx step = std::polar(1.0, rate1 * x), back = std::conj(step);
     for (int k = 0; k <= c; ++k) {
-        if (k % kPhaseRestart == 0) {
+        if (k == 0) {
+            phase[c] = std::polar(1.0, rate0 * x);
+        } else if (k % kPhaseRestart == 0) {
             phase[c + k] = std::polar(1.0, (rate0 + k * rate1) * x);
             phase[c - k] = std::polar(1.0, (rate0 - k * rate1) * x);
         } else {
@@ -197,9 +199,11 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
 // The explicit modes' part of Kr(x) on side (0: x > 0, 1: x < 0).
 [[gnu::always_inline]] inline cplx explicit_sum(const Flow& f, double x, int side)
 {
-    cplx small[2 * kDoubleTail];
-    std::vector<cplx> large(f.modes.size() > 2 * kDoubleTail ? f.modes.size() : 0);
-    cplx* phase = large.empty() ? small : large.data();
+    // one buffer per thread, grown to the largest mode count seen (not zeroed per sample:
+    // cutoff_phases writes every entry)
+    static thread_local std::vector<cplx> buffer;
+    if (buffer.size() < f.modes.size()) buffer.resize(f.modes.size());
+    cplx* phase = buffer.data();
     cutoff_phases(f, x, phase);
     cplx sum = 0.0;
     for (size_t i = 0; i < f.modes.size(); ++i) {
@@ -240,15 +244,15 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
     const cplx q = std::polar(aq, wraw.imag());
     cplx acc = 0.0;
     *pole = 0.0;
-    const std::vector<std::vector<cplx>>& G = f.gpoly[side][si];
+    const TailSums& G = f.gpoly[side][si];
     const bool shifted = std::abs(wraw.imag()) >= pi;
     if (f.n1 <= kDoubleTail && (aq < kDirectQ || (shifted && aq < kShiftedDirectQ))) {
         // sum_{N >= n1} q^N G_N(x) directly, and the log|x| part of the Li_j (also where
         // the expansion would need a 2 pi i shift, a slow path, while |q| < kShiftedDirectQ)
         cplx qn = q;
         for (int N = 1; N < f.n1; ++N) qn *= q;
-        for (size_t N = size_t(f.n1); N < G.size(); ++N) {
-            acc += qn * poly_at(G[N], x);
+        for (size_t N = size_t(f.n1); N < G.count(); ++N) {
+            acc += qn * G(N, x);
             if (std::norm(qn) < kDirectStop) break;
             qn *= q;
         }
@@ -258,7 +262,7 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
         acc = poly_at(f.zpoly[side][si], x);
         cplx qn = q;
         for (int N = 1; N < f.n1; ++N) {
-            acc -= qn * poly_at(G[size_t(N)], x);
+            acc -= qn * G(size_t(N), x);
             qn *= q;
         }
         *pole = -1.0 / wraw;
