@@ -95,6 +95,11 @@ struct Case {
     int iterf = 0;
     int ipk = 0;  // 1: frequency-consistent (p-k) modes
     int npk = 1;  // IPK=1: least stable modes made consistent (0: all)
+    int iarr = 0;     // 1: search the arrangement of the blades (docs/theory.md §8.4)
+    int narr = 1000;  // IARR=1: random arrangements sampled for the distribution
+    // The deck blade (1-based) fitted at each slot when IARR = 1 rearranged the
+    // case (arranged_case, arrangement.hpp); empty: the deck's own order.
+    std::vector<int> arrangement;
 };
 
 // How a deck is read. strict: every warning is an error.
@@ -178,6 +183,16 @@ bool in_range(double v, const Range& r);
 // Whether --ncoll N is allowed, the same test as the deck's NCOLL.
 bool ncoll_allowed(long long n);
 
+// SWEEP may also name GSCALE, a factor on every gamma_k of the case
+// (docs/theory.md §7.2), which is no deck variable. sweep_names(): the
+// sweepable variables of the table, then GSCALE; sweep_range(name): the
+// allowed values of the swept quantity (a variable's range; GSCALE >= 0) and
+// sweep_allowed_text(name) says them ("GSCALE >= 0").
+constexpr const char* gscale_sweep = "GSCALE";
+std::vector<std::string> sweep_names();
+Range sweep_range(const std::string& name);
+std::string sweep_allowed_text(const std::string& name);
+
 // Largest NBLADE for which ASUP may be given in the NAMELIST form: the input
 // library stores every element of a declared array as an optional Value
 // (about 130 bytes), so ASUP(N,N) costs 130 N^2 bytes. The card form has no limit.
@@ -221,6 +236,11 @@ struct CaseInput {
 // Case. A variable given twice: the last wins. Throws DeckErrors with every
 // violation (and in.errors), in text order.
 Case build_case(const CaseInput& in);
+
+// The rules between variables of the arrangement search (IARR, NARR) and of
+// SWEEP = 'GSCALE', checked on the built case c (deck_check_studies.cpp):
+// one error per violation, at the variable's position in `in`.
+std::vector<nml::Error> study_cross_checks(const CaseInput& in, const Case& c);
 
 // build_case with the fields of CaseInput as arguments (no lists, no errors).
 Case case_from_values(int number, const std::string& title, const nml::Pos& where, bool card_form,

@@ -1,9 +1,9 @@
 // The card form of one case (namelist/README.md, "The mistflut card deck"):
 // the control, cascade, ring and study cards, the bending card (IBLADE = 2),
-// the p-k card (IPK = 1), then NKCARD blade cards, the coefficient cards
-// (IAERO = 2, 3), NACARD ASUP cards and the FND cards (IMECH = 4). Each field becomes a GivenValue (a blank field is "not
-// given") and the case goes through
-// build_case like a NAMELIST case. Every message is prefixed with the case and
+// the p-k card (IPK = 1), the arrangement card (IARR = 1), then NKCARD blade
+// cards, the coefficient cards (IAERO = 2, 3), NACARD ASUP cards and the FND
+// cards (IMECH = 4). Each field becomes a GivenValue (a blank field is "not
+// given") and the case goes through build_case like a NAMELIST case. Every message is prefixed with the case and
 // the card the line was read as: "case 1 ('TP125'), cascade card: MACH = ...".
 #include "deck_cards.hpp"
 
@@ -44,7 +44,7 @@ private:
     std::map<int, std::string> card_at_;  // line (from 1) -> "cascade card"
     std::vector<nml::Warning> warnings_;
     CaseInput* in_ = nullptr;
-    int n_ = 0, iaero_ = 1, imech_ = 0, iblade_ = 1, ipk_ = 0;
+    int n_ = 0, iaero_ = 1, imech_ = 0, iblade_ = 1, ipk_ = 0, iarr_ = 0;
     bool ifreq_ = false;
     long long nkcard_ = 0, nacard_ = 0;
 
@@ -56,6 +56,7 @@ private:
     void read_fixed_cards();
     void read_bending_card();
     void read_pk_card();
+    void read_arrangement_card();
     void read_blade_cards();
     void read_coefficient_cards();
     void read_asup_cards();
@@ -173,7 +174,7 @@ void CardReader::read_control()
         card_integer(cc[10], "NACARD", 0, static_cast<long long>(n_) * n_, " (NBLADE**2)", true);
 }
 
-// Cascade and ring cards (7F10.0), study card (A10, 2F10.0, I10, F10.0, 2I10).
+// Cascade and ring cards (7F10.0), study card (A10, 2F10.0, I10, F10.0, 2I10, I2).
 void CardReader::read_fixed_cards()
 {
     const auto ca = read("(7F10.0)", "cascade card");
@@ -182,13 +183,15 @@ void CardReader::read_fixed_cards()
     const auto ri = read("(7F10.0)", "ring card");
     const char* ring[] = {"EIRING", "RRING", "RGYR", "RMASS", "KSUPP", "KBLADE", "FRING"};
     for (int i = 0; i < 7; ++i) take(ring[i], ri[i]);
-    const auto st = read("(A10,2F10.0,I10,F10.0,2I10)", "study card");
+    const auto st = read("(A10,2F10.0,I10,F10.0,2I10,I2)", "study card");
     if (st[0].s.find_first_not_of(' ') == std::string::npos)
         in_->absent_at["SWEEP"] = st[0].pos;
     else
         take("SWEEP", st[0]);
     const char* study[] = {"SWEEP", "SWFROM", "SWTO", "NSWEEP", "SIGMAF", "NMC", "ISEED"};
     for (int i = 1; i < 7; ++i) take(study[i], st[i]);
+    take("IARR", st[7]);
+    iarr_ = st[7].blank ? 0 : static_cast<int>(st[7].i);
 }
 
 // IBLADE = 2: the bending card (3F10.0): FBEND, XALPHA, RALPHA.
@@ -206,6 +209,14 @@ void CardReader::read_pk_card()
     if (ipk_ != 1) return;
     const auto pc = read("(I5)", "p-k card");
     take("NPK", pc[0]);
+}
+
+// IARR = 1: the arrangement card (I10): NARR.
+void CardReader::read_arrangement_card()
+{
+    if (iarr_ != 1) return;
+    const auto ac = read("(I10)", "arrangement card");
+    take("NARR", ac[0]);
 }
 
 // Blade cards (I5, 5F10.0): K, GAMMA(K) or FBLADE(K), DPI(K), JRAT(K), and
@@ -317,6 +328,7 @@ void CardReader::read_all(CaseInput& in)
     read_fixed_cards();
     read_bending_card();
     read_pk_card();
+    read_arrangement_card();
     read_blade_cards();
     read_coefficient_cards();
     read_asup_cards();

@@ -75,11 +75,9 @@ bool check_value(const GivenValue& g, Violations& bad)
     }
     if (dv->type == Type::Character) {
         const std::string s = upper_trim(g.value.s);
-        const DeckVariable* target = find_deck_variable(s);
-        if (s.empty() || (target && target->sweepable)) return true;
-        std::vector<std::string> sweepable;
-        for (const DeckVariable& v : deck_variables())
-            if (v.sweepable) sweepable.push_back(v.name);
+        const std::vector<std::string> sweepable = sweep_names();
+        if (s.empty() || std::find(sweepable.begin(), sweepable.end(), s) != sweepable.end())
+            return true;
         const std::string near = nml::nearest_name(s, sweepable);
         bad.add(pos,
                 said(*dv, g) + " is not a variable that can be swept" +
@@ -352,15 +350,14 @@ void Builder::check_sweep()
     const std::string& sweep = *sweep_;
     const std::string why = "required when SWEEP = '" + sweep + "'";
     for (const char* v : {"SWFROM", "SWTO", "NSWEEP"}) need(v, why);
-    const DeckVariable& swept = *find_deck_variable(sweep);
     for (const char* v : {"SWFROM", "SWTO"}) {
         if (!has(v)) continue;
         const double x = number(value(v));
-        if (!in_range(x, swept.range))
+        if (!in_range(x, sweep_range(sweep)))
             bad_.add(value(v).pos,
                      std::string(v) + " = " + real_text(x) +
                          " is outside the range of the swept variable " + sweep + "; allowed " +
-                         allowed_text(swept));
+                         sweep_allowed_text(sweep));
     }
     if (!iaero_ || !nmc_) return;
     std::vector<std::string> usable = {"FREF"};
@@ -368,6 +365,7 @@ void Builder::check_sweep()
     if (*iaero_ == 1 || *iaero_ == 3) usable.push_back("ETA");
     if (*iaero_ == 1) usable.insert(usable.end(), {"MACH", "SOVERC", "STAGGR"});
     if (*nmc_ > 0) usable.push_back("SIGMAF");
+    if (*nmc_ == 0) usable.push_back(gscale_sweep);  // Monte Carlo replaces GAMMA
     if (std::find(usable.begin(), usable.end(), sweep) != usable.end()) return;
     std::string list;
     for (const std::string& u : usable) list += (list.empty() ? "" : ", ") + u;
@@ -469,7 +467,10 @@ Case Builder::build()
     check_studies();
     check_blade_model();
     throw_if_any();
-    return assemble();
+    Case c = assemble();
+    bad_.list = study_cross_checks(in_, c);
+    throw_if_any();
+    return c;
 }
 
 // GAMMA from GAMMA or from FBLADE and FREF (default: the mean of FBLADE).
@@ -591,6 +592,8 @@ Case Builder::assemble()
     c.iterf = static_cast<int>(integer("ITERF"));
     c.ipk = static_cast<int>(integer("IPK"));
     c.npk = static_cast<int>(integer("NPK"));
+    c.iarr = static_cast<int>(integer("IARR"));
+    c.narr = static_cast<int>(integer("NARR"));
     return c;
 }
 

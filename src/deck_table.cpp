@@ -170,6 +170,11 @@ const std::vector<DeckVariable> table = {
      "needs IAERO=1)"},
     {"NPK", Type::Integer, 0, 1, nullptr, closed(0, 100000), false, "",
      "IPK=1: how many of the least stable modes are made consistent (0: all)"},
+    {"IARR", Type::Integer, 0, 0, nullptr, closed(0, 1), false, "",
+     "0 blades in the deck's order; 1 search the arrangement of the given blades of largest "
+     "least damping"},
+    {"NARR", Type::Integer, 0, 1000, nullptr, closed(10, 10000000), false, "",
+     "IARR=1: random arrangements sampled for the distribution"},
 };
 
 std::string range_text(const std::string& v, const Range& r)
@@ -247,12 +252,32 @@ std::string default_text(const DeckVariable& v)
     return real_text(v.value);
 }
 
+std::vector<std::string> sweep_names()
+{
+    std::vector<std::string> names;
+    for (const DeckVariable& w : table)
+        if (w.sweepable) names.push_back(w.name);
+    names.push_back(gscale_sweep);
+    return names;
+}
+
+Range sweep_range(const std::string& name)
+{
+    if (name == gscale_sweep) return at_least(0);
+    return find_deck_variable(name)->range;
+}
+
+std::string sweep_allowed_text(const std::string& name)
+{
+    if (name == gscale_sweep) return range_text(name, sweep_range(name));
+    return allowed_text(*find_deck_variable(name));
+}
+
 std::string allowed_text(const DeckVariable& v)
 {
     if (v.type == Type::Character) {
         std::string s = "one of";
-        for (const DeckVariable& w : table)
-            if (w.sweepable) s += std::string(s == "one of" ? " " : ", ") + w.name;
+        for (const std::string& w : sweep_names()) s += (s == "one of" ? " " : ", ") + w;
         return s + " or blank";
     }
     if (v.type == Type::Complex) return generic_name(v) + " finite (re,im)";

@@ -5,6 +5,7 @@
 // strengths, summary verdict. Widths are fixed; no line exceeds 132 columns.
 #include "listing.hpp"
 
+#include "listing_arrangement.hpp"
 #include "listing_blade.hpp"
 
 #include "failure.hpp"
@@ -158,6 +159,7 @@ static std::string input_echo(const Case& c)
     iv("NSWEEP", c.nsweep, row("NSWEEP").meaning);
     iv("ITERF", c.iterf, row("ITERF").meaning);
     s += pk_echo(c);
+    s += arrangement_echo(c);
     return s;
 }
 
@@ -456,6 +458,7 @@ std::string case_listing(const Case& c, const CaseResult& r)
     std::string title = c.title;
     s += printf_string(" CASE %3d   %s\n", c.number, title.substr(0, page_width - 12).c_str());
     s += rule('=');
+    s += arrangement_note(c);
     s += input_echo(c);
     s += warnings_section(c);
     s += blade_table(c);
@@ -603,6 +606,7 @@ std::string studies_listing(const Case& c, const Studies& st)
 {
     std::string s;
     if (st.have_sweep) s += swept_verdict(c, st.sweep);
+    if (st.have_arrangement) s += arrangement_section(c, st.arrangement);
     if (st.have_monte_carlo) s += monte_carlo_section(c, st.monte_carlo);
     if (st.have_sweep) s += sweep_section(c, st.sweep);
     if (st.have_iterf) {

@@ -16,6 +16,7 @@
 //                      backward waves apart (Figs. 5, 15, 19)
 //   ring_freq          ring frequencies (eq. 6) against harmonic, FRING marked
 //   sweep, montecarlo  the studies (study_plot_scripts)
+//   arrangement        IARR = 1 (arrangement_plot_scripts)
 // Each script runs by hand in DIR: gnuplot caseNN_<what>.gp. With the gnuplot
 // variable mf_check defined (gnuplot -e mf_check=1 ...) it also writes
 // caseNN_<what>.check, "name value" lines: the number of records and the
@@ -44,6 +45,11 @@ std::map<std::string, std::string> case_plot_scripts(const Case& c, const CaseRe
 // caseNN_sweep.csv and caseNN_boundary.csv) and caseNN_montecarlo (histogram of the samples' least
 // damping with zero and the tuned value marked; reads caseNN_montecarlo.csv).
 std::map<std::string, std::string> study_plot_scripts(const Case& c, const Studies& st);
+
+// IARR = 1: caseNN_arrangement, the histogram of the least damping of the
+// random arrangements with the as-given, best and worst marked
+// (arrangement_plots.cpp; the sample is a data block in the script).
+std::map<std::string, std::string> arrangement_plot_scripts(const Case& c, const Studies& st);
 
 // A text as a gnuplot single-quoted string literal (quotes included): quotes
 // doubled, control characters and non-ASCII bytes replaced so that the SVG

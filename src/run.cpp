@@ -85,7 +85,7 @@ std::vector<Case> read_cases(const RunOptions& opt, InputFiles& inputs, std::str
 // Every case analysed with nthreads workers, then its studies, case by case
 // with every thread. The first failure in case order is rethrown, naming its
 // case, so the message does not depend on the thread count.
-void compute(const std::vector<Case>& cases, int nthreads, std::vector<CaseResult>& results,
+void compute(std::vector<Case>& cases, int nthreads, std::vector<CaseResult>& results,
              std::vector<Studies>& studies)
 {
     const long n = static_cast<long>(cases.size());
@@ -103,7 +103,15 @@ void compute(const std::vector<Case>& cases, int nthreads, std::vector<CaseResul
     progress_begin("cases studied", n);
     for (std::size_t i = 0; i < cases.size(); ++i) {
         try {
+            // IARR = 1: the case becomes its best arrangement before its other studies.
+            ArrangementResult arranged;
+            if (cases[i].iarr == 1) {
+                arranged = arrange_blades(cases[i], results[i], nthreads);
+                adopt_best_arrangement(arranged, cases[i], results[i]);
+            }
             studies[i] = run_studies(cases[i], results[i], nthreads);
+            studies[i].have_arrangement = cases[i].iarr == 1;
+            studies[i].arrangement = std::move(arranged);
         } catch (...) {
             rethrow_for_case(cases[i], std::current_exception());
         }
@@ -200,7 +208,7 @@ int run_or_throw(const RunOptions& opt, ProgressReporter* progress, std::vector<
     if (!opt.plot_dir.empty()) make_output_dir(opt.plot_dir, "--plot", made);
     if (!opt.listing_path.empty()) check_listing_dir(opt.listing_path);
     InputFiles inputs;
-    const std::vector<Case> cases = read_cases(opt, inputs, messages);
+    std::vector<Case> cases = read_cases(opt, inputs, messages);
     if (!opt.listing_path.empty()) refuse_input(opt.listing_path, inputs);
 
     std::vector<CaseResult> results;

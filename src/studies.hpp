@@ -7,6 +7,7 @@
 #pragma once
 
 #include "analysis.hpp"
+#include "arrangement.hpp"
 #include "deck.hpp"
 #include "sweep.hpp"
 
@@ -73,6 +74,8 @@ IterfResult iterate_frequency(const Case& c, const CaseResult& one_shot);
 
 // The studies a case asks for (NMC > 0, SWEEP set, ITERF = 1).
 struct Studies {
+    bool have_arrangement = false;  // IARR = 1 (arrange_blades; the case is its best)
+    ArrangementResult arrangement;
     bool have_monte_carlo = false;
     MonteCarloResult monte_carlo;
     bool have_sweep = false;

@@ -152,6 +152,7 @@ std::map<std::string, std::string> study_plot_scripts(const Case& c, const Studi
         sweep_labels(st.sweep, v);
         add("sweep", "least damping against " + c.sweep + ", flutter boundaries", sweep_plot);
     }
+    for (auto& f : arrangement_plot_scripts(c, st)) scripts.insert(std::move(f));
     if (st.have_monte_carlo) {
         v["TUNED"] = number(st.monte_carlo.tuned.min_damping);
         add("montecarlo", "Monte Carlo histogram of the least damping", montecarlo_plot);

@@ -168,6 +168,8 @@ Case with_sweep_value(const Case& c, double value)
         s.staggr_deg = value;
     else if (v == "SIGMAF")
         s.sigmaf = value;
+    else if (v == gscale_sweep)  // the deck's pattern gamma_k scaled; the deck's own is 1
+        for (std::size_t k = 0; k < s.gamma.size(); ++k) s.gamma[k] = value * c.gamma[k];
     else if (v == "FREF") {
         // FRING follows FREF when it was left to its default.
         if (c.fring_hz == c.fref_hz) s.fring_hz = value;
@@ -189,6 +191,7 @@ double sweep_value(const Case& c)
     if (v == "STAGGR") return c.staggr_deg;
     if (v == "SIGMAF") return c.sigmaf;
     if (v == "FREF") return c.fref_hz;
+    if (v == gscale_sweep) return 1.0;
     throw std::invalid_argument("SWEEP = '" + v + "' is not a sweepable variable");
 }
 

@@ -167,6 +167,13 @@ std::map<std::string, std::string> study_tables(const Case& c, const Studies& st
                 std::to_string(l.nd) + "\n";
         }
     }
+    if (st.have_arrangement) {  // the best arrangement: c is the case in it
+        std::string& s = files[pre + "arrangement.csv"];
+        s = "slot,blade,gamma,dpi,jrat\n";
+        for (int k = 0; k < c.nblade; ++k)
+            s += std::to_string(k + 1) + "," + std::to_string(c.arrangement[k]) + "," +
+                num(c.gamma[k]) + "," + num(c.dpi[k]) + "," + num(c.jrat[k]) + "\n";
+    }
     if (st.have_sweep) {
         std::string& s = files[pre + "sweep.csv"];
         s = "value,min_damping,freq_hz,nd\n";

@@ -443,9 +443,9 @@ TEST(Deck, VariableTableHasDeckMdNames)
           "FBLADE", "DPI",     "JRAT",   "IMECH",  "EIRING", "RRING",  "RGYR",   "RMASS",  "KSUPP",
           "KBLADE", "FRING",   "NHARM",  "ASUP",   "IVEC",   "NMC",    "SIGMAF", "ISEED",  "SWEEP",
           "SWFROM", "SWTO",    "NSWEEP", "ITERF",  "FND",    "IBLADE", "FBEND",  "XALPHA", "RALPHA",
-          "GAMMAB", "FBLADEB", "DPIB",   "IPK",    "NPK"})
+          "GAMMAB", "FBLADEB", "DPIB",   "IPK",    "NPK",    "IARR",   "NARR"})
         EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
-    EXPECT_EQ(names.size(), 50u);
+    EXPECT_EQ(names.size(), 52u);
 }
 
 // ---- The catalogue of bad decks ----

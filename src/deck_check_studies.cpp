@@ -1,0 +1,99 @@
+// Rules between variables of the design studies, checked on the built Case
+// (deck.hpp study_cross_checks): the arrangement search (IARR, NARR) and the
+// intentional-mistuning sweep SWEEP = 'GSCALE' (docs/theory.md §7.2, §8.4).
+// Fails: each violation as "NAME = value what; allowed ...", at NAME's
+// position in the deck (the card's field, or the group's end when not given).
+#include "deck.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mistflut {
+
+namespace {
+
+// The position of the last value given for name (the one that wins), or the
+// place a missing variable is reported.
+nml::Pos where(const CaseInput& in, const std::string& name)
+{
+    const GivenValue* last = nullptr;
+    for (const GivenValue& g : in.given)
+        if (g.name == name) last = &g;
+    return last ? last->value.pos : in.missing_at;
+}
+
+bool given(const CaseInput& in, const std::string& name)
+{
+    return std::any_of(in.given.begin(), in.given.end(),
+                       [&](const GivenValue& g) { return g.name == name; });
+}
+
+// Whether every blade's own inputs equal blade 1's, so that every
+// arrangement is the same rotor (the inputs arranged_case moves).
+bool identical_blades(const Case& c)
+{
+    for (const std::vector<double>* v : {&c.gamma, &c.dpi, &c.jrat, &c.gammab, &c.dpib})
+        for (double x : *v)
+            if (x != v->front()) return false;
+    return true;
+}
+
+void check_arrangement(const CaseInput& in, const Case& c, std::vector<nml::Error>& bad)
+{
+    if (c.iarr != 1) {
+        if (given(in, "NARR"))
+            bad.emplace_back(where(in, "NARR"),
+                             "NARR = " + std::to_string(c.narr) +
+                                 " has no effect without IARR = 1; allowed IARR = 1 with NARR, "
+                                 "or no NARR");
+        return;
+    }
+    const nml::Pos at = where(in, "IARR");
+    if (c.nblade < 3)
+        bad.emplace_back(at, "IARR = 1 with NBLADE = " + std::to_string(c.nblade) +
+                                 " has one arrangement only (rotations are the same rotor); "
+                                 "allowed IARR = 1 with NBLADE >= 3");
+    if (c.nmc > 0)
+        bad.emplace_back(at, "IARR = 1 with NMC = " + std::to_string(c.nmc) +
+                                 ": the Monte Carlo draws new blade frequencies instead of the "
+                                 "given ones; allowed IARR = 1 with NMC = 0");
+    if (c.nblade >= 3 && identical_blades(c))
+        bad.emplace_back(at, "IARR = 1 with identical blades (GAMMA, DPI, JRAT equal for every "
+                             "blade) makes every arrangement the same rotor; allowed IARR = 1 "
+                             "with blades that differ");
+}
+
+// GSCALE scales GAMMA: it needs some gamma_k != 0, and gamma_k GSCALE > -1 at
+// both ends of the range (the scaled departure is linear in GSCALE).
+void check_gscale(const CaseInput& in, const Case& c, std::vector<nml::Error>& bad)
+{
+    if (c.sweep != gscale_sweep) return;
+    const nml::Pos at = where(in, "SWEEP");
+    if (std::all_of(c.gamma.begin(), c.gamma.end(), [](double g) { return g == 0.0; })) {
+        bad.emplace_back(at, "SWEEP = 'GSCALE' with every GAMMA zero scales nothing; allowed "
+                             "SWEEP = 'GSCALE' with GAMMA or FBLADE mistuned");
+        return;
+    }
+    const double least = *std::min_element(c.gamma.begin(), c.gamma.end());
+    for (const char* v : {"SWFROM", "SWTO"}) {
+        const double x = std::string(v) == "SWFROM" ? c.swfrom : c.swto;
+        if (least * x > -1.0) continue;
+        bad.emplace_back(where(in, v),
+                         std::string(v) + " = " + real_text(x) + " scales the least GAMMA " +
+                             real_text(least) + " to " + real_text(least * x) +
+                             ", a blade of no stiffness; allowed GSCALE GAMMA(k) > -1 for "
+                             "every k");
+    }
+}
+
+}  // namespace
+
+std::vector<nml::Error> study_cross_checks(const CaseInput& in, const Case& c)
+{
+    std::vector<nml::Error> bad;
+    check_arrangement(in, c, bad);
+    check_gscale(in, c, bad);
+    return bad;
+}
+
+}  // namespace mistflut
