@@ -3,7 +3,7 @@ add_executable(bench_smith bench_smith.cpp)
 target_link_libraries(bench_smith PRIVATE mf_smith benchmark::benchmark)
 
 add_executable(bench_flutter bench_flutter.cpp)
-target_link_libraries(bench_flutter PRIVATE mf_flutter benchmark::benchmark)
+target_link_libraries(bench_flutter PRIVATE mf_run benchmark::benchmark)
 
 add_executable(bench_studies bench_studies.cpp)
 target_link_libraries(bench_studies PRIVATE mf_run benchmark::benchmark)

@@ -2,9 +2,12 @@
 // a bare zgeev on a 38 x 38 complex matrix (TP125's 38 blades), eigenvalues
 // only and with right eigenvectors, and flutter_eigen for 38 blades with
 // support and aerodynamics for each vectors setting (0 none, 1 least stable, 2 all);
-// the same for bending-torsion blades (IBLADE = 2, docs/theory.md §8.1): 76 unknowns.
+// the same for bending-torsion blades (IBLADE = 2, docs/theory.md §8.1): 76 unknowns;
+// and one evaluation of the arrangement search's objective beside them.
 // The matrix is a fixed random one (std::mt19937_64, seed 38), the same on
 // every platform.
+#include "analysis.hpp"
+#include "arrangement.hpp"
 #include "flutter.hpp"
 
 #include <benchmark/benchmark.h>
@@ -122,6 +125,102 @@ void BM_flutter_eigen_bending_torsion(benchmark::State& state)
     state.SetLabel("38 blades x 2 (IBLADE = 2), vectors=" + std::to_string(state.range(0)));
 }
 BENCHMARK(BM_flutter_eigen_bending_torsion)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+void BM_zgeev_bending_torsion(benchmark::State& state)
+{
+    const std::vector<cplx> z = mistflut::assemble_z(bending_torsion_wheel(0));
+    std::vector<cplx> values, vectors;
+    for (auto _ : state) {
+        mistflut::complex_eigen(2 * nblade, z, false, values, vectors);
+        benchmark::DoNotOptimize(values.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetLabel("76x76, JOBVR=N");
+}
+BENCHMARK(BM_zgeev_bending_torsion)->Unit(benchmark::kMicrosecond);
+
+// The arrangement search's evaluation (src/arrangement.cpp, docs/theory.md
+// §8.4): the least damping of one arrangement of 38 blades, cycling through
+// 64 random arrangements; the wheel's blades, C_M and support as a case
+// (IAERO = 2, IMECH = 3 circulant ASUP), and for Arg 2 bending-torsion blades
+// (IBLADE = 2, IAERO = 3, 76 unknowns). Its ratio to BM_arrangement_zgeev
+// (bare eigenvalue-only zgeev on the Z of the same arrangements) is the cost
+// of one evaluation in zgeev solves (the target is at most 1.2).
+mistflut::Case wheel_case(int iblade)
+{
+    std::mt19937_64 gen(38);
+    const int n = nblade;
+    mistflut::Case c;
+    c.nblade = n;
+    c.fref_hz = 1098.0;
+    c.rfreq = 1.79;
+    c.amu = 0.2;
+    c.iaero = iblade == 2 ? 3 : 2;
+    c.eta = 0.4;
+    c.imech = 3;
+    std::vector<double> support(n, 0.0);
+    for (int m = 0; 2 * m <= n; ++m) support[m] = support[(n - m) % n] = uniform(gen, -0.02, 0.02);
+    for (int k = 0; k < n; ++k)
+        for (int l = 0; l < n; ++l) c.asup.push_back(support[((k - l) % n + n) % n]);
+    auto random_cplx = [&]() { return cplx(uniform(gen, -1.0, 1.0), uniform(gen, -1.0, 1.0)); };
+    for (int k = 0; k < n; ++k) {
+        c.gamma.push_back(uniform(gen, -0.05, 0.05));
+        c.jrat.push_back(uniform(gen, 0.95, 1.05));
+        c.dpi.push_back(uniform(gen, 0.0, 0.01));
+        c.cmeta.push_back(random_cplx());
+        if (iblade != 2) continue;
+        c.gammab.push_back(uniform(gen, -0.05, 0.05));
+        c.dpib.push_back(uniform(gen, 0.0, 0.01));
+        for (auto* v : {&c.cfa, &c.cma, &c.cfq, &c.cmq}) v->push_back(0.3 * random_cplx());
+    }
+    if (iblade == 2) {
+        c.cmeta.clear();
+        c.iblade = 2;
+        c.fbend_hz = 0.44 * c.fref_hz;
+        c.xalpha = 0.03;
+        c.ralpha = 0.27;
+    }
+    return c;
+}
+
+void BM_arrangement_evaluation(benchmark::State& state)
+{
+    const mistflut::Case c = wheel_case(static_cast<int>(state.range(0)));
+    const mistflut::CaseResult base = mistflut::analyse_case(c);
+    const mistflut::ArrangementObjective f = mistflut::least_damping_objective(c, base);
+    std::vector<mistflut::Arrangement> orders;
+    for (int s = 1; s <= 64; ++s) orders.push_back(mistflut::random_arrangement(1, s, nblade));
+    std::size_t i = 0;
+    for (auto _ : state) {
+        double d = f(orders[i++ % orders.size()]);
+        benchmark::DoNotOptimize(d);
+    }
+    state.SetLabel(state.range(0) == 2 ? "38 blades x 2 (IBLADE = 2), 76x76" : "38 blades, 38x38");
+}
+BENCHMARK(BM_arrangement_evaluation)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+// The reference for BM_arrangement_evaluation: bare eigenvalue-only zgeev on
+// the Z of the same 64 arrangements (assembled by the eigen driver beforehand).
+void BM_arrangement_zgeev(benchmark::State& state)
+{
+    const mistflut::Case c = wheel_case(static_cast<int>(state.range(0)));
+    const mistflut::CaseResult base = mistflut::analyse_case(c);
+    std::vector<std::vector<cplx>> zs;
+    for (int s = 1; s <= 64; ++s) {
+        const mistflut::Case a = mistflut::arranged_case(c, mistflut::random_arrangement(1, s, nblade));
+        zs.push_back(mistflut::assemble_z(mistflut::flutter_input(a, base.phases, base.support, 1.0)));
+    }
+    const int dim = static_cast<int>(std::sqrt(static_cast<double>(zs[0].size())) + 0.5);
+    std::vector<cplx> values, vectors;
+    std::size_t i = 0;
+    for (auto _ : state) {
+        mistflut::complex_eigen(dim, zs[i++ % zs.size()], false, values, vectors);
+        benchmark::DoNotOptimize(values.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetLabel(state.range(0) == 2 ? "76x76, JOBVR=N, same Z" : "38x38, JOBVR=N, same Z");
+}
+BENCHMARK(BM_arrangement_zgeev)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

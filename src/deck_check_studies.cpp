@@ -38,6 +38,15 @@ bool identical_blades(const Case& c)
     return true;
 }
 
+// Whether the N x N row-major a is circulant, a(k,l) = a(0, (l - k) mod N).
+bool circulant(const std::vector<double>& a, int n)
+{
+    for (int k = 0; k < n; ++k)
+        for (int l = 0; l < n; ++l)
+            if (a[static_cast<std::size_t>(k) * n + l] != a[(l - k + n) % n]) return false;
+    return true;
+}
+
 void check_arrangement(const CaseInput& in, const Case& c, std::vector<nml::Error>& bad)
 {
     if (c.iarr != 1) {
@@ -57,6 +66,11 @@ void check_arrangement(const CaseInput& in, const Case& c, std::vector<nml::Erro
         bad.emplace_back(at, "IARR = 1 with NMC = " + std::to_string(c.nmc) +
                                  ": the Monte Carlo draws new blade frequencies instead of the "
                                  "given ones; allowed IARR = 1 with NMC = 0");
+    if (c.imech == 3 && !circulant(c.asup, c.nblade))
+        bad.emplace_back(at, "IARR = 1 with IMECH = 3 and an ASUP that is not circulant (ASUP(k,l) "
+                             "not a function of l - k mod N): the support differs from slot to "
+                             "slot, so rotations are not the same rotor; allowed IARR = 1 with a "
+                             "circulant ASUP, or IMECH 0, 1, 2, 4");
     if (c.nblade >= 3 && identical_blades(c))
         bad.emplace_back(at, "IARR = 1 with identical blades (GAMMA, DPI, JRAT equal for every "
                              "blade) makes every arrangement the same rotor; allowed IARR = 1 "
