@@ -207,8 +207,10 @@ void BM_arrangement_zgeev(benchmark::State& state)
     const mistflut::CaseResult base = mistflut::analyse_case(c);
     std::vector<std::vector<cplx>> zs;
     for (int s = 1; s <= 64; ++s) {
-        const mistflut::Case a = mistflut::arranged_case(c, mistflut::random_arrangement(1, s, nblade));
-        zs.push_back(mistflut::assemble_z(mistflut::flutter_input(a, base.phases, base.support, 1.0)));
+        const mistflut::Case a =
+            mistflut::arranged_case(c, mistflut::random_arrangement(1, s, nblade));
+        zs.push_back(
+            mistflut::assemble_z(mistflut::flutter_input(a, base.phases, base.support, 1.0)));
     }
     const int dim = static_cast<int>(std::sqrt(static_cast<double>(zs[0].size())) + 0.5);
     std::vector<cplx> values, vectors;

@@ -120,10 +120,10 @@ public:
 private:
     int n_ = 0, m_ = 1;
     std::size_t dim_ = 0;
-    std::vector<cplx> diag_;     // D of the deck's blades, mode-major
-    std::vector<double> mass_;   // blade k's M x M block at (k M + a) M + b
-    std::vector<cplx> aero_;     // (mu/lam^2) Abar, (MN)^2 row-major
-    std::vector<cplx> support_;  // S, empty without support
+    std::vector<cplx> diag_;          // D of the deck's blades, mode-major
+    std::vector<double> mass_;        // blade k's M x M block at (k M + a) M + b
+    std::vector<cplx> aero_;          // (mu/lam^2) Abar, (MN)^2 row-major
+    std::vector<cplx> support_;       // S, empty without support
     std::vector<cplx> support_aero_;  // S (mu/lam^2) Abar
 };
 
@@ -156,8 +156,8 @@ Case arranged_case(const Case& c, const Arrangement& order)
     s.gammab = permuted(c.gammab, order);
     s.dpib = permuted(c.dpib, order);
     std::vector<int> deck(n);
-    for (std::size_t k = 0; k < n; ++k) deck[k] = c.arrangement.empty() ? static_cast<int>(k) + 1
-                                                                        : c.arrangement[k];
+    for (std::size_t k = 0; k < n; ++k)
+        deck[k] = c.arrangement.empty() ? static_cast<int>(k) + 1 : c.arrangement[k];
     s.arrangement = permuted(deck, order);
     return s;
 }

@@ -60,9 +60,9 @@ struct ArrangementOptions {
 int search_steps(int nblade);  // 40 N, at least 400
 
 struct ArrangementResult {
-    bool exhaustive = false;        // every arrangement evaluated: best and worst proved
-    long long evaluations = 0;      // objective calls of the search (NARR sample included)
-    int restarts = 0, steps = 0;    // of the seeded search
+    bool exhaustive = false;         // every arrangement evaluated: best and worst proved
+    long long evaluations = 0;       // objective calls of the search (NARR sample included)
+    int restarts = 0, steps = 0;     // of the seeded search
     Arrangement given, best, worst;  // slot 0 holds blade 0
     double given_score = 0.0, best_score = 0.0, worst_score = 0.0;
     LeastStable given_least, best_least, worst_least;

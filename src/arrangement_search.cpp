@@ -134,8 +134,8 @@ std::pair<Arrangement, double> anneal(int n, const ArrangementObjective& score, 
 
 // The seeded search: restarts 0..R-1 for the best, R..2R-1 for the worst,
 // each from its own stream; ties to the lowest restart.
-Extremes search_all(const Case& c, const ArrangementObjective& score, double sigma,
-                    int restarts, int steps, int nthreads)
+Extremes search_all(const Case& c, const ArrangementObjective& score, double sigma, int restarts,
+                    int steps, int nthreads)
 {
     const int n = c.nblade, items = 2 * restarts;
     std::vector<std::pair<Arrangement, double>> found(static_cast<std::size_t>(items));

@@ -93,8 +93,8 @@ struct Case {
     double swfrom = 0.0, swto = 0.0;
     int nsweep = 0;
     int iterf = 0;
-    int ipk = 0;  // 1: frequency-consistent (p-k) modes
-    int npk = 1;  // IPK=1: least stable modes made consistent (0: all)
+    int ipk = 0;      // 1: frequency-consistent (p-k) modes
+    int npk = 1;      // IPK=1: least stable modes made consistent (0: all)
     int iarr = 0;     // 1: search the arrangement of the blades (docs/theory.md §8.4)
     int narr = 1000;  // IARR=1: random arrangements sampled for the distribution
     // The deck blade (1-based) fitted at each slot when IARR = 1 rearranged the

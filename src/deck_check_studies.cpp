@@ -59,22 +59,26 @@ void check_arrangement(const CaseInput& in, const Case& c, std::vector<nml::Erro
     }
     const nml::Pos at = where(in, "IARR");
     if (c.nblade < 3)
-        bad.emplace_back(at, "IARR = 1 with NBLADE = " + std::to_string(c.nblade) +
-                                 " has one arrangement only (rotations are the same rotor); "
-                                 "allowed IARR = 1 with NBLADE >= 3");
+        bad.emplace_back(at,
+                         "IARR = 1 with NBLADE = " + std::to_string(c.nblade) +
+                             " has one arrangement only (rotations are the same rotor); "
+                             "allowed IARR = 1 with NBLADE >= 3");
     if (c.nmc > 0)
-        bad.emplace_back(at, "IARR = 1 with NMC = " + std::to_string(c.nmc) +
-                                 ": the Monte Carlo draws new blade frequencies instead of the "
-                                 "given ones; allowed IARR = 1 with NMC = 0");
+        bad.emplace_back(at,
+                         "IARR = 1 with NMC = " + std::to_string(c.nmc) +
+                             ": the Monte Carlo draws new blade frequencies instead of the "
+                             "given ones; allowed IARR = 1 with NMC = 0");
     if (c.imech == 3 && !circulant(c.asup, c.nblade))
-        bad.emplace_back(at, "IARR = 1 with IMECH = 3 and an ASUP that is not circulant (ASUP(k,l) "
-                             "not a function of l - k mod N): the support differs from slot to "
-                             "slot, so rotations are not the same rotor; allowed IARR = 1 with a "
-                             "circulant ASUP, or IMECH 0, 1, 2, 4");
+        bad.emplace_back(at,
+                         "IARR = 1 with IMECH = 3 and an ASUP that is not circulant (ASUP(k,l) "
+                         "not a function of l - k mod N): the support differs from slot to "
+                         "slot, so rotations are not the same rotor; allowed IARR = 1 with a "
+                         "circulant ASUP, or IMECH 0, 1, 2, 4");
     if (c.nblade >= 3 && identical_blades(c))
-        bad.emplace_back(at, "IARR = 1 with identical blades (GAMMA, DPI, JRAT equal for every "
-                             "blade) makes every arrangement the same rotor; allowed IARR = 1 "
-                             "with blades that differ");
+        bad.emplace_back(at,
+                         "IARR = 1 with identical blades (GAMMA, DPI, JRAT equal for every "
+                         "blade) makes every arrangement the same rotor; allowed IARR = 1 "
+                         "with blades that differ");
 }
 
 // GSCALE scales GAMMA: it needs some gamma_k != 0, and gamma_k GSCALE > -1 at
@@ -84,8 +88,9 @@ void check_gscale(const CaseInput& in, const Case& c, std::vector<nml::Error>& b
     if (c.sweep != gscale_sweep) return;
     const nml::Pos at = where(in, "SWEEP");
     if (std::all_of(c.gamma.begin(), c.gamma.end(), [](double g) { return g == 0.0; })) {
-        bad.emplace_back(at, "SWEEP = 'GSCALE' with every GAMMA zero scales nothing; allowed "
-                             "SWEEP = 'GSCALE' with GAMMA or FBLADE mistuned");
+        bad.emplace_back(at,
+                         "SWEEP = 'GSCALE' with every GAMMA zero scales nothing; allowed "
+                         "SWEEP = 'GSCALE' with GAMMA or FBLADE mistuned");
         return;
     }
     const double least = *std::min_element(c.gamma.begin(), c.gamma.end());

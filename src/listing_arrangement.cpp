@@ -47,19 +47,23 @@ std::string count_text(int n)
 
 std::string search_text(const Case& c, const ArrangementResult& a)
 {
-    std::string s = text("  ROTATING AN ARRANGEMENT CHANGES NO EIGENVALUE: SLOT 1 HOLDS DECK BLADE"
-                         " 1, SO THERE ARE (N-1)! = %s ARRANGEMENTS\n",
-                         count_text(c.nblade).c_str());
+    std::string s = text(
+        "  ROTATING AN ARRANGEMENT CHANGES NO EIGENVALUE: SLOT 1 HOLDS DECK BLADE"
+        " 1, SO THERE ARE (N-1)! = %s ARRANGEMENTS\n",
+        count_text(c.nblade).c_str());
     if (a.exhaustive)
-        return s + text("  SEARCH: EXHAUSTIVE, EVERY ARRANGEMENT EVALUATED ((N-1)! <= %lld ARE"
-                        " ENUMERATED): THE BEST AND THE WORST ARE PROVED\n",
-                        max_exhaustive_arrangements);
-    s += text("  SEARCH: SIMULATED ANNEALING ON SWAPS OF TWO SLOTS, %d RESTARTS FOR THE BEST"
-              " AND %d FOR THE WORST, %d SWAPS EACH, ISEED = %lld\n",
-              a.restarts, a.restarts, a.steps, c.iseed);
-    s += text("          TEMPERATURE 0.3 TO 0.001 TIMES THE STD DEV OF THE RANDOM SAMPLE"
-              " (GEOMETRIC); %lld ARRANGEMENTS EVALUATED\n",
-              a.evaluations);
+        return s +
+            text("  SEARCH: EXHAUSTIVE, EVERY ARRANGEMENT EVALUATED ((N-1)! <= %lld ARE"
+                 " ENUMERATED): THE BEST AND THE WORST ARE PROVED\n",
+                 max_exhaustive_arrangements);
+    s += text(
+        "  SEARCH: SIMULATED ANNEALING ON SWAPS OF TWO SLOTS, %d RESTARTS FOR THE BEST"
+        " AND %d FOR THE WORST, %d SWAPS EACH, ISEED = %lld\n",
+        a.restarts, a.restarts, a.steps, c.iseed);
+    s += text(
+        "          TEMPERATURE 0.3 TO 0.001 TIMES THE STD DEV OF THE RANDOM SAMPLE"
+        " (GEOMETRIC); %lld ARRANGEMENTS EVALUATED\n",
+        a.evaluations);
     s += "          BEST AND WORST ARE THE EXTREMES OF ALL ARRANGEMENTS EVALUATED (INCLUDING THE"
          " AS-GIVEN AND THE RANDOM SAMPLE), NOT PROVED\n";
     return s;
@@ -73,24 +77,26 @@ std::string least_row(const char* label, const LeastStable& l)
 
 std::string distribution_text(const Case& c, const ArrangementResult& a)
 {
-    std::string s = text("  NARR = %d RANDOM ARRANGEMENTS: SLOT 1 BLADE 1, SLOTS 2..N SHUFFLED"
-                         " (MT19937_64 PER SAMPLE, FISHER-YATES)\n",
-                         c.narr);
+    std::string s = text(
+        "  NARR = %d RANDOM ARRANGEMENTS: SLOT 1 BLADE 1, SLOTS 2..N SHUFFLED"
+        " (MT19937_64 PER SAMPLE, FISHER-YATES)\n",
+        c.narr);
     s += text("    MEAN %s   STD DEV %s   PERCENTILES  5: %s   50: %s   95: %s\n",
               fortran_f(a.mean, 11, 6).c_str(), fortran_f(a.stddev, 11, 6).c_str(),
               fortran_f(a.p05, 11, 6).c_str(), fortran_f(a.p50, 11, 6).c_str(),
               fortran_f(a.p95, 11, 6).c_str());
     const int n = static_cast<int>(a.random_scores.size());
     if (a.unstable == 0)
-        s += text("    PROBABILITY OF FLUTTER (MIN IM P < 0): 0 OF %d, AT MOST %s (UPPER END OF"
-                  " THE 95 %% WILSON SCORE INTERVAL)\n",
-                  n, fortran_e(a.flutter_upper, 10, 3).c_str());
+        s += text(
+            "    PROBABILITY OF FLUTTER (MIN IM P < 0): 0 OF %d, AT MOST %s (UPPER END OF"
+            " THE 95 %% WILSON SCORE INTERVAL)\n",
+            n, fortran_e(a.flutter_upper, 10, 3).c_str());
     else
-        s += text("    PROBABILITY OF FLUTTER (MIN IM P < 0): %d OF %d = %s, 95 %% WILSON SCORE"
-                  " INTERVAL %s TO %s\n",
-                  a.unstable, n, fortran_f(a.flutter_probability, 6, 4).c_str(),
-                  fortran_e(a.flutter_lower, 10, 3).c_str(),
-                  fortran_e(a.flutter_upper, 10, 3).c_str());
+        s += text(
+            "    PROBABILITY OF FLUTTER (MIN IM P < 0): %d OF %d = %s, 95 %% WILSON SCORE"
+            " INTERVAL %s TO %s\n",
+            a.unstable, n, fortran_f(a.flutter_probability, 6, 4).c_str(),
+            fortran_e(a.flutter_lower, 10, 3).c_str(), fortran_e(a.flutter_upper, 10, 3).c_str());
     s += text("    RANDOM ARRANGEMENTS WITH LARGER LEAST DAMPING THAN THE AS-GIVEN: %d OF %d\n",
               a.better_than_given, n);
     return s;

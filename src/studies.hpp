@@ -74,14 +74,14 @@ IterfResult iterate_frequency(const Case& c, const CaseResult& one_shot);
 
 // The studies a case asks for (NMC > 0, SWEEP set, ITERF = 1).
 struct Studies {
-    bool have_arrangement = false;  // IARR = 1 (arrange_blades; the case is its best)
-    ArrangementResult arrangement;
     bool have_monte_carlo = false;
     MonteCarloResult monte_carlo;
     bool have_sweep = false;
     SweepResult sweep;
     bool have_iterf = false;
     IterfResult iterf;
+    bool have_arrangement = false;  // IARR = 1 (arrange_blades; the case is its best)
+    ArrangementResult arrangement;
 };
 Studies run_studies(const Case& c, const CaseResult& base, int nthreads);
 

@@ -342,7 +342,8 @@ TEST(Arrangement, IdenticalForOneAndTwoThreads)
     const CaseResult base = analyse_case(c);
     ArrangementOptions o;
     o.steps = 100;
-    const ArrangementResult one = arrange_blades(c, base, 1, o), two = arrange_blades(c, base, 2, o);
+    const ArrangementResult one = arrange_blades(c, base, 1, o),
+                            two = arrange_blades(c, base, 2, o);
     EXPECT_EQ(one.best, two.best);
     EXPECT_EQ(one.worst, two.worst);
     EXPECT_EQ(one.best_score, two.best_score);
