@@ -37,7 +37,7 @@ set boxwidth w * 0.95
 set xrange [lo - 2 * w : hi + 2 * w]
 set yrange [0:*]
 set offsets 0, 0, graph 0.25, 0
-set key top left
+unset key
 set arrow 1 from 0, graph 0 to 0, graph 1 nohead front dt 2 lw 2 lc rgb "#c00000"
 set arrow 2 from given, graph 0 to given, graph 1 nohead front lw 2 lc rgb "#404040"
 set arrow 3 from best, graph 0 to best, graph 1 nohead front lw 2 lc rgb "#2a8a2a"
