@@ -1,5 +1,6 @@
-// Sweeps and flutter boundaries (SWEEP, SWFROM, SWTO, NSWEEP; docs/theory.md,
-// studies). The answer must not depend on NSWEEP: near an acoustic resonance
+// Sweeps and flutter boundaries (SWEEP, SWFROM, SWTO, NSWEEP; docs/theory.md
+// §7.2). SWEEP may also be GSCALE, a factor on every gamma_k of the case (no
+// deck variable; the coefficients are reused and it has no crossing nodes). The answer must not depend on NSWEEP: near an acoustic resonance
 // (Eq. 4) a cascade has flutter windows far narrower than any sensible grid,
 // so the search puts nodes where they are:
 //   1. NSWEEP equally spaced grid nodes from SWFROM to SWTO;
