@@ -1,10 +1,11 @@
 // The card form of one case (namelist/README.md, "The mistflut card deck"):
 // the control, cascade, ring and study cards, the bending card (IBLADE = 2),
-// the p-k card (IPK = 1), then NKCARD blade cards, the coefficient cards
-// (IAERO = 2, 3), NACARD ASUP cards and the FND cards (IMECH = 4). Each field becomes a GivenValue (a blank field is "not
-// given") and the case goes through
-// build_case like a NAMELIST case. Every message is prefixed with the case and
-// the card the line was read as: "case 1 ('TP125'), cascade card: MACH = ...".
+// the p-k card (IPK = 1), the forced and force-shape cards (IFORCE = 1), the
+// arrangement card (IARR = 1), then NKCARD blade cards, the coefficient cards
+// (IAERO = 2, 3), NACARD ASUP cards and the FND cards (IMECH = 4). Each field
+// becomes a GivenValue (a blank field is "not given") and the case goes
+// through build_case like a NAMELIST case. Every message is prefixed with the
+// case and the card the line was read as: "case 1 ('TP125'), cascade card: MACH = ...".
 #include "deck_cards.hpp"
 
 #include "cards.hpp"
@@ -44,7 +45,7 @@ private:
     std::map<int, std::string> card_at_;  // line (from 1) -> "cascade card"
     std::vector<nml::Warning> warnings_;
     CaseInput* in_ = nullptr;
-    int n_ = 0, iaero_ = 1, imech_ = 0, iblade_ = 1, ipk_ = 0, iforce_ = 0;
+    int n_ = 0, iaero_ = 1, imech_ = 0, iblade_ = 1, ipk_ = 0, iforce_ = 0, iarr_ = 0;
     bool ifreq_ = false;
     long long nkcard_ = 0, nacard_ = 0;
 
@@ -57,6 +58,7 @@ private:
     void read_bending_card();
     void read_pk_card();
     void read_forced_cards();
+    void read_arrangement_card();
     void read_blade_cards();
     void read_coefficient_cards();
     void read_asup_cards();
@@ -174,7 +176,7 @@ void CardReader::read_control()
         card_integer(cc[10], "NACARD", 0, static_cast<long long>(n_) * n_, " (NBLADE**2)", true);
 }
 
-// Cascade and ring cards (7F10.0), study card (A10, 2F10.0, I10, F10.0, 2I10).
+// Cascade and ring cards (7F10.0), study card (A10, 2F10.0, I10, F10.0, 2I10, 2I1).
 void CardReader::read_fixed_cards()
 {
     const auto ca = read("(7F10.0)", "cascade card");
@@ -183,7 +185,7 @@ void CardReader::read_fixed_cards()
     const auto ri = read("(7F10.0)", "ring card");
     const char* ring[] = {"EIRING", "RRING", "RGYR", "RMASS", "KSUPP", "KBLADE", "FRING"};
     for (int i = 0; i < 7; ++i) take(ring[i], ri[i]);
-    const auto st = read("(A10,2F10.0,I10,F10.0,2I10,I2)", "study card");
+    const auto st = read("(A10,2F10.0,I10,F10.0,2I10,2I1)", "study card");
     if (st[0].s.find_first_not_of(' ') == std::string::npos)
         in_->absent_at["SWEEP"] = st[0].pos;
     else
@@ -192,6 +194,8 @@ void CardReader::read_fixed_cards()
     for (int i = 1; i < 7; ++i) take(study[i], st[i]);
     take("IFORCE", st[7]);
     iforce_ = st[7].blank ? 0 : static_cast<int>(st[7].i);
+    take("IARR", st[8]);
+    iarr_ = st[8].blank ? 0 : static_cast<int>(st[8].i);
 }
 
 // IBLADE = 2: the bending card (3F10.0): FBEND, XALPHA, RALPHA.
@@ -222,6 +226,14 @@ void CardReader::read_forced_cards()
     const auto sc = read("(4F15.0)", "force-shape card");
     take_complex("FEXCH", sc[0], sc[1], 0);
     take_complex("FEXCA", sc[2], sc[3], 0);
+}
+
+// IARR = 1: the arrangement card (I10): NARR.
+void CardReader::read_arrangement_card()
+{
+    if (iarr_ != 1) return;
+    const auto ac = read("(I10)", "arrangement card");
+    take("NARR", ac[0]);
 }
 
 // Blade cards (I5, 5F10.0): K, GAMMA(K) or FBLADE(K), DPI(K), JRAT(K), and
@@ -334,6 +346,7 @@ void CardReader::read_all(CaseInput& in)
     read_bending_card();
     read_pk_card();
     read_forced_cards();
+    read_arrangement_card();
     read_blade_cards();
     read_coefficient_cards();
     read_asup_cards();

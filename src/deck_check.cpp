@@ -261,15 +261,14 @@ void Builder::check_sweep()
     const std::string& sweep = *sweep_;
     const std::string why = "required when SWEEP = '" + sweep + "'";
     for (const char* v : {"SWFROM", "SWTO", "NSWEEP"}) need(v, why);
-    const DeckVariable& swept = *find_deck_variable(sweep);
     for (const char* v : {"SWFROM", "SWTO"}) {
         if (!has(v)) continue;
         const double x = number(value(v));
-        if (!in_range(x, swept.range))
+        if (!in_range(x, sweep_range(sweep)))
             bad_.add(value(v).pos,
                      std::string(v) + " = " + real_text(x) +
                          " is outside the range of the swept variable " + sweep + "; allowed " +
-                         allowed_text(swept));
+                         sweep_allowed_text(sweep));
     }
     if (!iaero_ || !nmc_) return;
     std::vector<std::string> usable = {"FREF"};
@@ -277,6 +276,7 @@ void Builder::check_sweep()
     if (*iaero_ == 1 || *iaero_ == 3) usable.push_back("ETA");
     if (*iaero_ == 1) usable.insert(usable.end(), {"MACH", "SOVERC", "STAGGR"});
     if (*nmc_ > 0) usable.push_back("SIGMAF");
+    if (*nmc_ == 0) usable.push_back(gscale_sweep);  // Monte Carlo replaces GAMMA
     if (std::find(usable.begin(), usable.end(), sweep) != usable.end()) return;
     std::string list;
     for (const std::string& u : usable) list += (list.empty() ? "" : ", ") + u;
@@ -420,7 +420,10 @@ Case Builder::build()
     check_blade_model();
     check_forced();
     throw_if_any();
-    return assemble();
+    Case c = assemble();
+    bad_.list = study_cross_checks(in_, c);
+    throw_if_any();
+    return c;
 }
 
 // GAMMA from GAMMA or from FBLADE and FREF (default: the mean of FBLADE).
@@ -551,6 +554,8 @@ Case Builder::assemble()
     c.nfrf = static_cast<int>(integer("NFRF"));
     c.iworst = static_cast<int>(integer("IWORST"));
     c.aflim = real("AFLIM");
+    c.iarr = static_cast<int>(integer("IARR"));
+    c.narr = static_cast<int>(integer("NARR"));
     return c;
 }
 

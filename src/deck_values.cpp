@@ -3,6 +3,7 @@
 // the builder's other checks share. Messages: "NAME = value what; allowed ...".
 #include "deck_check_detail.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 
@@ -60,11 +61,9 @@ bool check_value(const GivenValue& g, Violations& bad)
     }
     if (dv->type == Type::Character) {
         const std::string s = upper_trim(g.value.s);
-        const DeckVariable* target = find_deck_variable(s);
-        if (s.empty() || (target && target->sweepable)) return true;
-        std::vector<std::string> sweepable;
-        for (const DeckVariable& v : deck_variables())
-            if (v.sweepable) sweepable.push_back(v.name);
+        const std::vector<std::string> sweepable = sweep_names();
+        if (s.empty() || std::find(sweepable.begin(), sweepable.end(), s) != sweepable.end())
+            return true;
         const std::string near = nml::nearest_name(s, sweepable);
         bad.add(pos,
                 said(*dv, g) + " is not a variable that can be swept" +

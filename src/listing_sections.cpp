@@ -6,6 +6,7 @@
 
 #include "listing.hpp"
 #include "listing_blade.hpp"
+#include "listing_arrangement.hpp"
 #include "listing_forced.hpp"
 
 #include <algorithm>
@@ -83,6 +84,7 @@ std::string input_echo(const Case& c)
     iv("NSWEEP", c.nsweep, row("NSWEEP").meaning);
     iv("ITERF", c.iterf, row("ITERF").meaning);
     s += pk_echo(c);
+    s += arrangement_echo(c);
     s += forced_echo(c);
     return s;
 }

@@ -362,9 +362,9 @@ TEST(Deck, VariableTableHasDeckMdNames)
           "KBLADE", "FRING",   "NHARM",  "ASUP",   "IVEC",   "NMC",    "SIGMAF", "ISEED",  "SWEEP",
           "SWFROM", "SWTO",    "NSWEEP", "ITERF",  "FND",    "IBLADE", "FBEND",  "XALPHA", "RALPHA",
           "GAMMAB", "FBLADEB", "DPIB",   "IPK",    "NPK",    "IFORCE", "EO",     "FEXCH",  "FEXCA",
-          "FRFROM", "FRTO",    "NFRF",   "IWORST", "AFLIM"})
+          "FRFROM", "FRTO",    "NFRF",   "IWORST", "AFLIM",  "IARR",   "NARR"})
         EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
-    EXPECT_EQ(names.size(), 59u);
+    EXPECT_EQ(names.size(), 61u);
 }
 
 // ---- NAMELIST ASUP sizing (deck.cpp pre-scans NBLADE to declare ASUP N x N) ----

@@ -381,9 +381,9 @@ TEST(Forced, DeckRulesAndBothForms)
     EXPECT_EQ(n.frto_hz, 110.0);
     EXPECT_EQ(n.nfrf, 20);
     // The same case on cards: control, cascade (FREF in 61-70), ring, study
-    // (SIGMAF 41-50, IFORCE 71-72), forced card, force-shape card.
+    // (SIGMAF 41-50, IFORCE 71), forced card, force-shape card.
     const std::string cards = "T\n    4    0\n" + std::string(60, ' ') + "      100.\n\n" +
-        std::string(40, ' ') + "      0.01" + std::string(20, ' ') + " 1\n" +
+        std::string(40, ' ') + "      0.01" + std::string(20, ' ') + "1\n" +
         "    1   20    1       90.      110.\n" + std::string(30, ' ') +
         "             2.             1.\n";
     const Case k = read_deck(cards, "t.crd", 1).at(0);
