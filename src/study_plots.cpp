@@ -5,6 +5,7 @@
 #include "plots.hpp"
 #include "plots_detail.hpp"
 #include "tables.hpp"
+#include "vg_plots.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -151,6 +152,7 @@ std::map<std::string, std::string> study_plot_scripts(const Case& c, const Studi
         v["NBOUND"] = std::to_string(st.sweep.boundaries.size());
         sweep_labels(st.sweep, v);
         add("sweep", "least damping against " + c.sweep + ", flutter boundaries", sweep_plot);
+        for (auto& f : vg_plot_scripts(c, st.sweep)) scripts.insert(std::move(f));
     }
     if (st.have_monte_carlo) {
         v["TUNED"] = number(st.monte_carlo.tuned.min_damping);

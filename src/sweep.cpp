@@ -211,10 +211,11 @@ public:
     {
         const Case s = with_sweep_value(c_, x);
         const CaseResult r = analyse_case(s, aero_ ? nullptr : &base_);
-        SweepPoint p{x, {}, kind, ""};
+        SweepPoint p{x, {}, kind, "", {}};
         if (!with_mc_) {
             p.least = least_stable(r);
             p.flags = phase_flags(r, p.least.nd);
+            p.modes = sweep_modes(c_, r);
             return p;
         }
         const MonteCarloResult mc = monte_carlo(s, r, threads);

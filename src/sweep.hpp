@@ -34,6 +34,16 @@ struct LeastStable {
 };
 LeastStable least_stable(const CaseResult& r);
 
+// One eigenvalue of a sweep node, kept for the V-g / V-f picture
+// (vg_plots.hpp): p, its frequency, log decrement, nodal diameter and shape
+// (y, for following the mode from node to node; empty when not computed).
+struct SweepMode {
+    cplx p;
+    double freq_hz = 0.0, logdec = 0.0;
+    int nd = 0;
+    std::vector<cplx> shape;
+};
+
 // How a sweep node came to be.
 enum class NodeKind { Grid, Crossing, Side, Refined };
 char node_letter(NodeKind k);  // G, X, N, A as printed in the listing
@@ -47,6 +57,9 @@ struct SweepPoint {
     // phase, as the coefficient table (IAERO = 1; otherwise empty). Empty with
     // NMC > 0 (the point is a mean over samples).
     std::string flags;
+    // The vg_kept least stable eigenvalues, least stable first (sweep_modes;
+    // empty with NMC > 0: a mean is no mode).
+    std::vector<SweepMode> modes;
 };
 struct Boundary {
     double value = 0.0;  // where the least damping is zero, to 1e-6
@@ -71,6 +84,20 @@ struct SweepResult {
     // own run): eigenvalues with Im p < 0, of how many.
     int unstable_at_deck_value = 0, modes_at_deck_value = 0;
 };
+
+// How many of a node's least stable eigenvalues the V-g picture draws: the
+// least stable and the three next to it, enough for the TP125 tuned row's
+// three subresonant phases and the nearest phase beside them, few enough that
+// the curves stay legible. A node keeps twice as many (vg_kept), so that a
+// drawn mode is followed on while it is 5th to 8th least stable instead of
+// breaking off whenever another mode overtakes it.
+constexpr int vg_modes = 4;
+constexpr int vg_kept = 2 * vg_modes;
+
+// The kept modes of a node's result (SweepPoint::modes): the vg_kept least
+// stable of r.eigen; with IPK = 1 only among its frequency-consistent modes
+// (the first NPK; report-form eigenvalues are not drawn beside them).
+std::vector<SweepMode> sweep_modes(const Case& c, const CaseResult& r);
 
 // Search constants (documented above and printed in the listing).
 const std::vector<double>& resonance_offsets();  // phase offsets d [rad], > 0

@@ -4,6 +4,7 @@
 #include "tables.hpp"
 
 #include "failure.hpp"
+#include "vg_plots.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -177,6 +178,8 @@ std::map<std::string, std::string> study_tables(const Case& c, const Studies& st
         b = "value,freq_hz,nd\n";
         for (const Boundary& x : st.sweep.boundaries)
             b += num(x.value) + "," + num(x.freq_hz) + "," + std::to_string(x.nd) + "\n";
+        const std::string modes = sweep_modes_table(st.sweep);  // V-g picture's table
+        if (!modes.empty()) files[pre + "sweep_modes.csv"] = modes;
     }
     return files;
 }
