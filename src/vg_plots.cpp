@@ -132,7 +132,7 @@ void vg_labels(const SweepResult& sw, bool speed, double x0, std::map<std::strin
                           static_cast<int>(g.size()));
         cmds += "    set label " + std::to_string(tag++) + " '" + text + "' at " +
             number(0.5 * (g.front() + g.back())) +
-            ", graph 0.985 rotate by 90 right front font \",9\" tc rgb \"#c00000\"\n";
+            ", graph 0.985 rotate by 90 right offset char -0.7,0 front font \",9\" tc rgb \"#c00000\"\n";
     }
     v["BLABELS"] = cmds;
 }
@@ -155,9 +155,8 @@ std::map<std::string, std::string> vg_plot_scripts(const Case& c, const SweepRes
     v["SPEED"] = speed ? "1" : "0";
     v["X0"] = number(c.rfreq);
     const std::string var = speed ? "flow speed U/U0" : c.sweep;
-    v["TITLE2"] = "Damping and frequency of the " + std::to_string(vg_modes) +
-        " least stable modes against " + var +
-        (sw.boundaries.empty() ? "; no boundary in the range" : "; flutter boundaries marked");
+    v["TITLE2"] = "V-g / V-f: the " + std::to_string(vg_modes) + " least stable modes against " +
+        var + (sw.boundaries.empty() ? "; no boundary in the range" : "; flutter boundaries dotted");
     char xlabel[160];
     if (speed)
         std::snprintf(xlabel, sizeof xlabel,
@@ -165,8 +164,7 @@ std::map<std::string, std::string> vg_plot_scripts(const Case& c, const SweepRes
     else
         std::snprintf(xlabel, sizeof xlabel, "%s", c.sweep.c_str());
     v["XLABEL"] = gnuplot_quote(xlabel);
-    v["KEYTEXT"] = c.ipk == 1 ? "one colour per followed mode (frequency-consistent)"
-                              : "one colour per followed mode";
+    v["KEYTEXT"] = c.ipk == 1 ? "followed modes, p-k" : "followed modes";
     vg_labels(sw, speed, c.rfreq, v);
     out[pre + "vg.gp"] = fill(std::string(preamble) + vg_plot, v);
     return out;

@@ -23,6 +23,7 @@ mf_test(test_plots mf_run)
 add_dependencies(test_plots mistflut)  # runs the binary on the reference decks
 mf_test(test_studies mf_run)
 mf_test(test_sweep mf_run)
+mf_test(test_vg_plots mf_run)
 
 # Regression: every reference deck against its stored listing (label
 # regression). The tolerance is one unit of the reference's last printed digit

@@ -514,7 +514,7 @@ TEST(Plots, StudyPicturesDrawTheStudyTables)
     double sum_value = 0.0, sum_damping = 0.0;
     for (int i = 0; i < 9; ++i) {
         const double v = 0.1 * i, d = 0.01 - 0.004 * i;
-        st.sweep.points.push_back(SweepPoint{v, LeastStable{d, 1000.0 + i, 2}, NodeKind::Grid, ""});
+        st.sweep.points.push_back(SweepPoint{v, LeastStable{d, 1000.0 + i, 2}, NodeKind::Grid, "", {}});
         sum_value += v;
         sum_damping += d;
     }
@@ -596,17 +596,18 @@ TEST(Plots, EveryReferenceCasePictureFromTheBinary)
         {"ring_freq", "ring", "freq_hz", "sum_freq"},
         {"sweep", "sweep", "min_damping", "sum_damping"},
         {"montecarlo", "montecarlo", "min_damping", "sum_damping"},
+        {"vg", "sweep_modes", "p_im", "sum_p_im"},
     };
     // Pictures per deck, from the data its cases have (plots.hpp): fig01
     // (IAERO 0, IVEC 0, ring) locus + ring; fig02 case 1 all six aerodynamic
     // and modal ones, case 2 (IAERO 0, IVEC 0) the locus; fig09 six; fig17
-    // six + ring; study_tp125: three IVEC 0 cases of four each, + sweep,
-    // + Monte Carlo, + ring.
+    // six + ring; study_tp125: three IVEC 0 cases of four each, + sweep and
+    // its V-g picture, + Monte Carlo, + ring.
     const std::vector<std::pair<std::string, int>> decks = {{"fig01_ring12", 2},
                                                             {"fig02_table1", 7},
                                                             {"fig09_tp125", 6},
                                                             {"fig17_tp125_ring", 7},
-                                                            {"study_tp125", 15}};
+                                                            {"study_tp125", 16}};
     for (const auto& d : decks) {
         const std::string dir = fresh_dir("reference_" + d.first);
         const std::string deck = std::string(MF_SOURCE_DIR) + "/reference_cases/" + d.first +
