@@ -7,3 +7,4 @@ target_link_libraries(bench_flutter PRIVATE mf_flutter benchmark::benchmark)
 
 add_executable(bench_studies bench_studies.cpp)
 target_link_libraries(bench_studies PRIVATE mf_run benchmark::benchmark)
+target_compile_definitions(bench_studies PRIVATE MF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -37,8 +37,11 @@ Cascade case_cascade(const Case& c)
     return cascade;
 }
 
+// The phases of c; with reuse, those of reuse->phases except where fresh
+// (size N) is nonzero.
 static std::vector<PhaseResult> aerodynamics(const Case& c, const CaseResult* reuse,
-                                             CaseResult& out)
+                                             CaseResult& out,
+                                             const std::vector<char>* fresh = nullptr)
 {
     const int n = c.nblade;
     std::vector<PhaseResult> phases(n);
@@ -54,7 +57,7 @@ static std::vector<PhaseResult> aerodynamics(const Case& c, const CaseResult* re
     }
     for (int r = 1; r <= n; ++r) {
         PhaseResult& ph = phases[r - 1];
-        if (reuse && reuse->phases.size() == phases.size()) {
+        if (reuse && reuse->phases.size() == phases.size() && !(fresh && (*fresh)[r - 1])) {
             ph = reuse->phases[r - 1];
         } else {
             ph.r = r;
@@ -86,6 +89,16 @@ std::vector<PhaseResult> case_phases(const Case& c)
 {
     CaseResult scratch;
     return aerodynamics(c, nullptr, scratch);
+}
+
+std::vector<PhaseResult> case_phases(const Case& c, const std::vector<PhaseResult>& reuse,
+                                     const std::vector<char>& fresh)
+{
+    if (fresh.size() != static_cast<std::size_t>(c.nblade))
+        throw std::invalid_argument("case_phases: fresh needs one flag per phase");
+    CaseResult scratch, old;
+    old.phases = reuse;
+    return aerodynamics(c, &old, scratch, &fresh);
 }
 
 std::vector<double> support_compliance(const Case& c, double fring_hz)

@@ -82,6 +82,10 @@ FlutterInput flutter_input(const Case& c, const std::vector<PhaseResult>& phases
 // The aerodynamics of the case's N phases at its RFREQ (Smith's or the
 // supplied coefficients), as analyse_case computes them.
 std::vector<PhaseResult> case_phases(const Case& c);
+// The same with the coefficients of reuse (N phases) kept where fresh[r-1] is
+// 0 and recomputed at c's RFREQ where it is not (Eq. 13 reapplied to all).
+std::vector<PhaseResult> case_phases(const Case& c, const std::vector<PhaseResult>& reuse,
+                                     const std::vector<char>& fresh);
 
 // Support compliance K0 a^s of the case at ring frequency fring_hz (empty for
 // IMECH=0), and the ring frequencies listed.

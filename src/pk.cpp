@@ -30,16 +30,36 @@ double overlap(const std::vector<cplx>& a, const std::vector<cplx>& b)
 //      with its shape.
 // Out: the mode of (Kbar - (mu/lam0^2) Abar(lam)) y = Omega^2 Mbar y with
 //      lam = lam0 Re sqrt(1+p) to pk_tolerance, nearest in shape to the start.
+// The root of f(lam) = g(lam) - lam, g(lam) = lam0 Re sqrt(1+p(lam)), by the
+// secant through the last two evaluations, the report form being the first
+// (f(lam0) = g(lam0) - lam0 from the start mode, no coefficients needed); a
+// secant step that is not finite and positive or is more than twice the
+// fixed-point step g(lam) - lam (|g'| > 1/2: not a gentle contraction) is
+// replaced by the fixed-point step lam <- g(lam).
+// With reuse (the report form's N phases), a phase whose harmonic in the
+// followed mode (the larger of the start's and the last iteration's |u_r|,
+// largest 1) is at most pk_phase_floor keeps its coefficients at lam0: it
+// moves the followed eigenvalue by about |u_r| times its change, far below
+// the tolerance (in a tuned row every phase but the mode's own).
 FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
-                            const FlutterMode& start, double damping_frequency_ratio)
+                            const FlutterMode& start, double damping_frequency_ratio,
+                            const std::vector<PhaseResult>* reuse)
 {
+    const bool skip = reuse && reuse->size() == static_cast<std::size_t>(c.nblade) &&
+        start.harmonics.size() == reuse->size();
+    std::vector<double> weight = start.harmonics;
     const double lam0 = c.rfreq;
     std::vector<cplx> shape = start.shape;
     double lam = lam0 * std::sqrt(1.0 + start.p).real();
+    double lam_prev = lam0, f_prev = lam - lam0;
     for (int it = 1; it <= pk_max_iterations; ++it) {
         Case s = c;
         s.rfreq = lam;
-        const FlutterInput in = flutter_input(s, case_phases(s), support, damping_frequency_ratio);
+        std::vector<char> fresh(weight.size());
+        for (std::size_t r = 0; r < weight.size(); ++r) fresh[r] = weight[r] > pk_phase_floor;
+        const FlutterInput in = flutter_input(s,
+                                              skip ? case_phases(s, *reuse, fresh) : case_phases(s),
+                                              support, damping_frequency_ratio);
         const FlutterResult res = eigen_of(in, assemble_z_pk(in, lam0));
         // First pass: among the modes of the start's nodal diameter, the one
         // most nearly consistent (its frequency nearest lam/lam0); the report
@@ -66,12 +86,25 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
         if (!std::isfinite(next) || !(next > 0.0))
             throw NumericalFailure("IPK = 1: a mode's frequency is not positive");
         shape = m.shape;
+        if (skip && m.harmonics.size() == weight.size())
+            for (std::size_t r = 0; r < weight.size(); ++r)
+                weight[r] = std::max(start.harmonics[r], m.harmonics[r]);
         if (std::fabs(next - lam) <= pk_tolerance * lam) {
             m.pk_iterations = it;
             m.rfreq_mode = lam;
             return m;
         }
-        lam = next;
+        const double f = next - lam;
+        double step = f;
+        if (f != f_prev) {
+            const double secant = -f * (lam - lam_prev) / (f - f_prev);
+            if (std::isfinite(secant) && lam + secant > 0.0 &&
+                std::fabs(secant) <= 2.0 * std::fabs(f))
+                step = secant;
+        }
+        lam_prev = lam;
+        f_prev = f;
+        lam += step;
     }
     std::ostringstream msg;
     msg << "IPK = 1: the mode starting at p = " << start.p << " did not settle to " << pk_tolerance
@@ -86,7 +119,7 @@ void make_frequency_consistent(const Case& c, const std::vector<double>& support
     const std::size_t count = c.npk == 0 ? modes.size()
                                          : std::min<std::size_t>(modes.size(), c.npk);
     for (std::size_t j = 0; j < count; ++j)
-        modes[j] = consistent_mode(c, support, modes[j], damping_frequency_ratio);
+        modes[j] = consistent_mode(c, support, modes[j], damping_frequency_ratio, &r.phases);
     // The consistent modes first, sorted among themselves; the rest keep
     // the report form's order.
     std::vector<FlutterMode> consistent(modes.begin(), modes.begin() + count);

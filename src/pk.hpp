@@ -13,6 +13,9 @@ namespace mistflut {
 // iterations allowed (NumericalFailure beyond).
 constexpr double pk_tolerance = 1e-10;
 constexpr int pk_max_iterations = 100;
+// A phase whose harmonic in the followed mode is at most this (largest 1)
+// keeps the report form's coefficients (consistent_mode).
+constexpr double pk_phase_floor = 1e-10;
 
 // Replaces the NPK least stable modes of r.eigen (the report form; 0: all)
 // by their frequency-consistent versions (pk_iterations, rfreq_mode set),
@@ -23,8 +26,12 @@ constexpr int pk_max_iterations = 100;
 void make_frequency_consistent(const Case& c, const std::vector<double>& support, CaseResult& r,
                                double damping_frequency_ratio = 1.0);
 
-// One mode: start from report-form mode `start` and iterate. Exposed for tests.
+// One mode: start from report-form mode `start` and iterate (the secant on
+// lam, the report form its first point); with reuse (the report form's
+// phases), only the phases present in the mode are recomputed. Exposed for
+// tests.
 FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
-                            const FlutterMode& start, double damping_frequency_ratio = 1.0);
+                            const FlutterMode& start, double damping_frequency_ratio = 1.0,
+                            const std::vector<PhaseResult>* reuse = nullptr);
 
 }  // namespace mistflut
