@@ -500,8 +500,10 @@ static std::string sweep_search_text(const Case& c, const SweepResult& sw)
                       " DAMPING RANGE",
                       sw.rounds, c.nmc > 0 ? " (OFF: MEANS)" : "", 1.0 / refine_fraction),
         count[3]);
-    s += printf_string("       (INTERVALS NOT HALVED BELOW (SWTO - SWFROM)/%.0f)\n",
-                       1.0 / refine_min_width);
+    s += printf_string(
+        "       (INTERVALS NOT HALVED BELOW (SWTO - SWFROM)/%.0f; NO X OR N NODE NEARER"
+        " THAN THAT TO ANOTHER NODE)\n",
+        1.0 / refine_min_width);
     s += "  GUARANTEED: EVERY SIGN CHANGE OF THE LEAST DAMPING BETWEEN NEIGHBOURING NODES IS A"
          " BOUNDARY, SO EVERY FLUTTER WINDOW\n"
          "  HOLDING A NODE IS FOUND, WHATEVER NSWEEP. NOT GUARANTEED: A WINDOW HOLDING NO NODE,"
@@ -531,10 +533,12 @@ static std::string sweep_section(const Case& c, const SweepResult& sw)
         s += "  NO FLUTTER BOUNDARY IN THE RANGE (THE LEAST DAMPING KEEPS ITS SIGN AT EVERY"
              " NODE)\n";
     } else {
-        s += "  FLUTTER BOUNDARIES (LEAST DAMPING ZERO, TO 1E-6 IN " + c.sweep + ")\n";
+        s += "  FLUTTER BOUNDARIES (LEAST DAMPING ZERO; BRACKETED TO 5E-7, SO THE SIX DECIMALS ARE"
+             " GOOD TO 1E-6 IN " +
+            c.sweep + ")\n";
         for (const Boundary& b : sw.boundaries)
             s += printf_string("    %s = %s   FREQ HZ = %s   ND = %4d\n", c.sweep.c_str(),
-                               fortran_e(b.value, 15, 8).c_str(),
+                               fortran_f(b.value, 15, 6).c_str(),
                                fortran_f(b.freq_hz, 10, 3).c_str(), b.nd);
     }
     return s;

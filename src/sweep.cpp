@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <set>
 #include <stdexcept>
 
 namespace mistflut {
@@ -278,34 +280,47 @@ void sort_nodes(const Case& c, std::vector<SweepPoint>& nodes)
     });
 }
 
-// Steps 1 and 2: grid, crossing and side values, in sweep order, values
-// closer than 1e-12 of the range to an earlier one dropped (grid first).
+// Steps 1 and 2: grid, crossing and side values, in sweep order. Grid values
+// closer than 1e-12 of the range to an earlier one are dropped; a crossing or
+// side value is kept only when it is at least the least interval
+// (SWTO - SWFROM) * refine_min_width from every value kept before it
+// (crossings first, then the side rungs from the nearest to the farthest),
+// which bounds the values to NSWEEP + 1/refine_min_width + 1 however dense
+// the crossings are (a MACH sweep towards 1).
 void initial_nodes(const Case& c, std::vector<double>& xs, std::vector<NodeKind>& kinds)
 {
     std::vector<std::pair<double, NodeKind>> all;
     const int np = c.nsweep;
-    for (int i = 0; i < np; ++i)
-        all.emplace_back(i == np - 1 ? c.swto : c.swfrom + (c.swto - c.swfrom) * i / (np - 1),
-                         NodeKind::Grid);
+    const double tol = 1e-12 *
+        std::max({std::fabs(c.swto - c.swfrom), std::fabs(c.swfrom), std::fabs(c.swto)});
+    std::set<double> kept;
+    for (int i = 0; i < np; ++i) {
+        const double x = i == np - 1 ? c.swto : c.swfrom + (c.swto - c.swfrom) * i / (np - 1);
+        if (kept.empty() || std::fabs(x - *kept.rbegin()) > tol) {
+            kept.insert(x);
+            all.emplace_back(x, NodeKind::Grid);
+        }
+    }
+    const double floor = std::max(tol, std::fabs(c.swto - c.swfrom) * refine_min_width);
+    auto add = [&](double x, NodeKind kind) {
+        const auto above = kept.lower_bound(x);
+        if (above != kept.end() && *above - x < floor) return;
+        if (above != kept.begin() && x - *std::prev(above) < floor) return;
+        kept.insert(x);
+        all.emplace_back(x, kind);
+    };
     for (const ResonanceCrossing& x : resonance_crossings(c, c.swfrom, c.swto, 0.0))
-        all.emplace_back(x.value, NodeKind::Crossing);
+        add(x.value, NodeKind::Crossing);
     for (double d : resonance_offsets())
         for (double off : {-d, d})
             for (const ResonanceCrossing& x : resonance_crossings(c, c.swfrom, c.swto, off))
-                all.emplace_back(x.value, NodeKind::Side);
+                add(x.value, NodeKind::Side);
     const double dir = c.swto >= c.swfrom ? 1.0 : -1.0;
     std::stable_sort(all.begin(), all.end(),
                      [&](const auto& a, const auto& b) { return dir * a.first < dir * b.first; });
-    const double tol = 1e-12 *
-        std::max({std::fabs(c.swto - c.swfrom), std::fabs(c.swfrom), std::fabs(c.swto)});
-    for (std::size_t i = 0; i < all.size(); ++i) {
-        // Of values within tol of each other keep one, a grid value if any.
-        std::size_t j = i, keep = i;
-        while (j + 1 < all.size() && std::fabs(all[j + 1].first - all[i].first) <= tol)
-            if (all[++j].second < all[keep].second) keep = j;
-        xs.push_back(all[keep].first);
-        kinds.push_back(all[keep].second);
-        i = j;
+    for (const auto& x : all) {
+        xs.push_back(x.first);
+        kinds.push_back(x.second);
     }
 }
 
@@ -346,12 +361,13 @@ int refine(const Case& c, const NodeEvaluator& eval, std::vector<SweepPoint>& no
 }
 
 // Step 4 for one bracket (fa, fb of opposite signs, neither zero): Illinois
-// regula falsi, which keeps a bracket and converges superlinearly, to 1e-6.
+// regula falsi, which keeps a bracket and converges superlinearly, to
+// boundary_tolerance.
 Boundary bracket_boundary(const NodeEvaluator& eval, double a, double fa, double b, double fb)
 {
     const int threads = eval.inner_threads();
     int side = 0;
-    for (int it = 0; it < 200 && std::fabs(b - a) > 1e-6 * 0.5; ++it) {
+    for (int it = 0; it < 200 && std::fabs(b - a) > boundary_tolerance * 0.5; ++it) {
         double x = (a * fb - b * fa) / (fb - fa);
         if (!(x > std::min(a, b) && x < std::max(a, b))) x = 0.5 * (a + b);
         const double fx = eval(x, NodeKind::Refined, threads).least.min_damping;

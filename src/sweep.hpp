@@ -6,7 +6,10 @@
 //   2. for RFREQ, MACH, SOVERC and STAGGR, every value of the swept variable
 //      where beta+ or beta- of Eq. (4) equals a blade phase 2 pi r/N (a
 //      crossing node), and nodes either side of it where the Eq. (4) phase is
-//      2 pi r/N +- d for the phase offsets d of resonance_offsets();
+//      2 pi r/N +- d for the phase offsets d of resonance_offsets(); a
+//      crossing or side node nearer than the least interval
+//      (SWTO - SWFROM) * refine_min_width to a node kept before it is
+//      dropped, which bounds them however dense the crossings (MACH -> 1);
 //   3. rounds of refinement: every interval between neighbouring nodes where
 //      the least stable mode's nodal diameter differs, or the least damping
 //      differs by more than refine_fraction of its range over the nodes, is
@@ -14,7 +17,8 @@
 //      evaluates its new nodes in parallel and then decides, so the nodes are
 //      the same for any thread count;
 //   4. every sign change of the least damping between neighbouring nodes is
-//      bracketed (Illinois regula falsi) to 1e-6 in the swept variable.
+//      bracketed (Illinois regula falsi) to boundary_tolerance = 1e-6 in the
+//      swept variable.
 #pragma once
 
 #include "analysis.hpp"
@@ -103,6 +107,9 @@ std::vector<SweepMode> sweep_modes(const Case& c, const CaseResult& r);
 const std::vector<double>& resonance_offsets();  // phase offsets d [rad], > 0
 constexpr double refine_fraction = 1.0 / 16.0;
 constexpr double refine_min_width = 1.0 / 16384.0;
+// Boundaries are bracketed to half this (absolute, in the swept variable);
+// the bracket's middle, printed to six decimals, is then within it.
+constexpr double boundary_tolerance = 1e-6;
 
 // The unreduced Eq. (4) phase, sign +1 (beta+) or -1 (beta-):
 // (s/c)(lam M/(1 - M^2))(M sin xi +- sqrt(1 - M^2 cos^2 xi)) [rad].
