@@ -128,11 +128,11 @@ void vg_labels(const SweepResult& sw, bool speed, double x0, std::map<std::strin
         else if (g.size() == 2)
             std::snprintf(text, sizeof text, "%s to %s", one, two);
         else
-            std::snprintf(text, sizeof text, "%s to %s (%d)", one, two,
-                          static_cast<int>(g.size()));
+            std::snprintf(text, sizeof text, "%s to %s (%d)", one, two, static_cast<int>(g.size()));
         cmds += "    set label " + std::to_string(tag++) + " '" + text + "' at " +
             number(0.5 * (g.front() + g.back())) +
-            ", graph 0.985 rotate by 90 right offset char -0.7,0 front font \",9\" tc rgb \"#c00000\"\n";
+            ", graph 0.985 rotate by 90 right offset char -0.7,0 front font \",9\" tc rgb "
+            "\"#c00000\"\n";
     }
     v["BLABELS"] = cmds;
 }
@@ -156,7 +156,8 @@ std::map<std::string, std::string> vg_plot_scripts(const Case& c, const SweepRes
     v["X0"] = number(c.rfreq);
     const std::string var = speed ? "flow speed U/U0" : c.sweep;
     v["TITLE2"] = "V-g / V-f: the " + std::to_string(vg_modes) + " least stable modes against " +
-        var + (sw.boundaries.empty() ? "; no boundary in the range" : "; flutter boundaries dotted");
+        var +
+        (sw.boundaries.empty() ? "; no boundary in the range" : "; flutter boundaries dotted");
     char xlabel[160];
     if (speed)
         std::snprintf(xlabel, sizeof xlabel,

@@ -514,7 +514,8 @@ TEST(Plots, StudyPicturesDrawTheStudyTables)
     double sum_value = 0.0, sum_damping = 0.0;
     for (int i = 0; i < 9; ++i) {
         const double v = 0.1 * i, d = 0.01 - 0.004 * i;
-        st.sweep.points.push_back(SweepPoint{v, LeastStable{d, 1000.0 + i, 2}, NodeKind::Grid, "", {}});
+        st.sweep.points.push_back(
+            SweepPoint{v, LeastStable{d, 1000.0 + i, 2}, NodeKind::Grid, "", {}});
         sum_value += v;
         sum_damping += d;
     }

@@ -183,13 +183,14 @@ TEST(VgTracking, KeepsAModeAcrossACrossing)
                 (pts[i].modes[j].nd == 1 ? of_a : of_b).insert(curve[i][j]);
         EXPECT_EQ(of_a.size(), 1u) << (shapes ? "by shape" : "by eigenvalue");
         EXPECT_EQ(of_b.size(), 1u) << (shapes ? "by shape" : "by eigenvalue");
-        EXPECT_NE(*of_a.begin(), *of_b.begin());
+        EXPECT_NE(of_a, of_b);
     }
     std::vector<SweepPoint> same;
     for (int i = 0; i < 3; ++i) {
         const std::vector<cplx> y = {cplx(1.0, 0.0), cplx(0.5, 0.0)};
-        same.push_back(node(i, {SweepMode{cplx(0.0, -0.01), 1000.0, 0.0, 1, y},
-                                SweepMode{cplx(0.0, 0.01), 1000.0, 0.0, 1, y}}));
+        same.push_back(node(i,
+                            {SweepMode{cplx(0.0, -0.01), 1000.0, 0.0, 1, y},
+                             SweepMode{cplx(0.0, 0.01), 1000.0, 0.0, 1, y}}));
     }
     const std::vector<std::vector<int>> curve = track_sweep_modes(same);
     std::set<int> ids;
@@ -261,8 +262,8 @@ TEST(VgPlots, RfreqSweepWithPkIsDrawnAgainstFlowSpeed)
     double sx = 0.0;
     for (int i = 0; i <= 8; ++i) {
         const double lam = 0.6 + 0.1 * i;
-        st.sweep.points.push_back(node(lam, {SweepMode{cplx(0.1, 0.02 * (lam - 1.0)), 1000.0,
-                                                       0.0, 1, {cplx(1.0, 0.0)}}}));
+        st.sweep.points.push_back(node(
+            lam, {SweepMode{cplx(0.1, 0.02 * (lam - 1.0)), 1000.0, 0.0, 1, {cplx(1.0, 0.0)}}}));
         sx += c.rfreq / lam;
     }
     st.sweep.boundaries = {Boundary{0.9, 1000.0, 1}, Boundary{1.2, 1000.0, 1}};
