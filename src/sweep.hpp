@@ -7,7 +7,10 @@
 //   2. for RFREQ, MACH, SOVERC and STAGGR, every value of the swept variable
 //      where beta+ or beta- of Eq. (4) equals a blade phase 2 pi r/N (a
 //      crossing node), and nodes either side of it where the Eq. (4) phase is
-//      2 pi r/N +- d for the phase offsets d of resonance_offsets();
+//      2 pi r/N +- d for the phase offsets d of resonance_offsets(); a
+//      crossing or side node nearer than the least interval
+//      (SWTO - SWFROM) * refine_min_width to a node kept before it is
+//      dropped, which bounds them however dense the crossings (MACH -> 1);
 //   3. rounds of refinement: every interval between neighbouring nodes where
 //      the least stable mode's nodal diameter differs, or the least damping
 //      differs by more than refine_fraction of its range over the nodes, is
@@ -15,7 +18,8 @@
 //      evaluates its new nodes in parallel and then decides, so the nodes are
 //      the same for any thread count;
 //   4. every sign change of the least damping between neighbouring nodes is
-//      bracketed (Illinois regula falsi) to 1e-6 in the swept variable.
+//      bracketed (Illinois regula falsi) to boundary_tolerance = 1e-6 in the
+//      swept variable.
 #pragma once
 
 #include "analysis.hpp"
@@ -35,6 +39,16 @@ struct LeastStable {
 };
 LeastStable least_stable(const CaseResult& r);
 
+// One eigenvalue of a sweep node, kept for the V-g / V-f picture
+// (vg_plots.hpp): p, its frequency, log decrement, nodal diameter and shape
+// (y, for following the mode from node to node; empty when not computed).
+struct SweepMode {
+    cplx p;
+    double freq_hz = 0.0, logdec = 0.0;
+    int nd = 0;
+    std::vector<cplx> shape;
+};
+
 // How a sweep node came to be.
 enum class NodeKind { Grid, Crossing, Side, Refined };
 char node_letter(NodeKind k);  // G, X, N, A as printed in the listing
@@ -48,6 +62,9 @@ struct SweepPoint {
     // phase, as the coefficient table (IAERO = 1; otherwise empty). Empty with
     // NMC > 0 (the point is a mean over samples).
     std::string flags;
+    // The vg_kept least stable eigenvalues, least stable first (sweep_modes;
+    // empty with NMC > 0: a mean is no mode).
+    std::vector<SweepMode> modes;
 };
 struct Boundary {
     double value = 0.0;  // where the least damping is zero, to 1e-6
@@ -73,10 +90,27 @@ struct SweepResult {
     int unstable_at_deck_value = 0, modes_at_deck_value = 0;
 };
 
+// How many of a node's least stable eigenvalues the V-g picture draws: the
+// least stable and the three next to it, enough for the TP125 tuned row's
+// three subresonant phases and the nearest phase beside them, few enough that
+// the curves stay legible. A node keeps twice as many (vg_kept), so that a
+// drawn mode is followed on while it is 5th to 8th least stable instead of
+// breaking off whenever another mode overtakes it.
+constexpr int vg_modes = 4;
+constexpr int vg_kept = 2 * vg_modes;
+
+// The kept modes of a node's result (SweepPoint::modes): the vg_kept least
+// stable of r.eigen; with IPK = 1 only among its frequency-consistent modes
+// (the first NPK; report-form eigenvalues are not drawn beside them).
+std::vector<SweepMode> sweep_modes(const Case& c, const CaseResult& r);
+
 // Search constants (documented above and printed in the listing).
 const std::vector<double>& resonance_offsets();  // phase offsets d [rad], > 0
 constexpr double refine_fraction = 1.0 / 16.0;
 constexpr double refine_min_width = 1.0 / 16384.0;
+// Boundaries are bracketed to half this (absolute, in the swept variable);
+// the bracket's middle, printed to six decimals, is then within it.
+constexpr double boundary_tolerance = 1e-6;
 
 // The unreduced Eq. (4) phase, sign +1 (beta+) or -1 (beta-):
 // (s/c)(lam M/(1 - M^2))(M sin xi +- sqrt(1 - M^2 cos^2 xi)) [rad].
