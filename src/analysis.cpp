@@ -5,6 +5,7 @@
 
 #include "failure.hpp"
 #include "pk.hpp"
+#include "strips.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -168,24 +169,17 @@ std::vector<cplx> support_on_twist(const Case& c, const std::vector<double>& sup
     return a;
 }
 
-// The generalised loads of the blade modes at each phase: q_ij(beta_r) =
-// phi_i^T A(beta_r) phi_j, qaero[(i M + j) N + r - 1].
-static std::vector<cplx> modal_loads(const Case& c, const std::vector<PhaseResult>& phases)
+// The reference strip of IBLADE = 1 and 2 (docs/theory.md §8.2): weight 1
+// (the scale mu/lam^2 is FlutterInput's), the case's ETA and RFREQ, and the
+// blade modes' shapes there.
+static StripModes reference_strip(const Case& c)
 {
-    const std::vector<BladeModeShape> modes = blade_modes(c);
-    const std::size_t m = modes.size(), n = phases.size();
-    std::vector<cplx> q(m * m * n);
-    for (std::size_t r = 0; r < n; ++r) {
-        const std::array<cplx, 4> a = strip_load_matrix(phases[r].smith.c, c.eta, c.rfreq);
-        for (std::size_t i = 0; i < m; ++i)
-            for (std::size_t j = 0; j < m; ++j) {
-                const BladeModeShape& u = modes[i];
-                const BladeModeShape& v = modes[j];
-                q[(i * m + j) * n + r] = u.h * (a[0] * v.h + a[1] * v.alpha) +
-                    u.alpha * (a[2] * v.h + a[3] * v.alpha);
-            }
-    }
-    return q;
+    StripModes s;
+    s.weight = 1.0;
+    s.eta = c.eta;
+    s.lam = c.rfreq;
+    s.shapes = blade_modes(c);
+    return s;
 }
 
 // IBLADE = 2: per blade the mass block j_k [[1/r_a^2, x_a/r_a^2], [x_a/r_a^2, 1]]
@@ -215,11 +209,11 @@ FlutterInput flutter_input(const Case& c, const std::vector<PhaseResult>& phases
     const std::size_t dim = blade.size();
     for (std::size_t k = 0; k < dim; ++k) in.abar[k * dim + k] += blade[k];
     in.jrat = c.jrat;
-    if (c.iblade == 2) {
-        in.mass = section_masses(c);
-        if (c.iaero > 0) in.qaero = modal_loads(c, phases);
-    } else if (c.iaero > 0) {
-        for (const PhaseResult& ph : phases) in.cm.push_back(ph.cm);
+    if (c.iblade == 2) in.mass = section_masses(c);
+    if (c.iaero > 0) {
+        // The one assembly of every blade model: here a single strip.
+        const std::vector<cplx> q = generalised_loads({reference_strip(c)}, {&phases});
+        (c.iblade == 2 ? in.qaero : in.cm) = q;
     }
     in.mu = c.amu;
     in.reduced_frequency = c.rfreq > 0.0 ? c.rfreq : 1.0;

@@ -56,6 +56,19 @@ struct Case {
     std::vector<double> gammab;  // IBLADE=2: (w_bk/w_b0)^2 - 1, size N (GAMMAB or FBLADEB)
     std::vector<double> dpib;    // IBLADE=2: bending loss factor, size N
 
+    // Modal blade on strips (IBLADE = 3, docs/theory.md §8.2). The scalars
+    // SOVERC, STAGGR, MACH, RFREQ, ETA hold the reference (last) strip's
+    // values and AMU = pi rho c^4 / GMASS(1) of that strip: the listing shows
+    // them, and a sweep of one of them moves every strip (strip_cascade).
+    int nstrip = 0, nmode = 0;
+    std::vector<double> sdr, schord, srho;                      // size NSTRIP [m, m, kg/m^3]
+    std::vector<double> ssoverc, sstaggr, smach, srfreq, seta;  // size NSTRIP
+    std::vector<double> fmode, gmass;                           // size NMODE [Hz, kg m^2]
+    std::vector<double> qmode, amode;  // [j * NMODE + m] (0-based) [m, rad]
+    std::vector<double> gammam, dpim;  // mode-major [m * N + k] (0-based)
+    std::vector<double> fndm;          // IMECH=4: [m * (N/2 + 1) + nd] [Hz]
+    double amu_reference = 0.0;        // the deck's reference-strip AMU (sweep handle base)
+
     // Aerodynamics
     int iaero = 1;            // 0 none, 1 Smith, 2 CMETA, 3 CFA..CMQ
     double soverc = 0.0;      // gap/chord
