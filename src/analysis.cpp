@@ -139,6 +139,7 @@ std::array<cplx, 4> strip_load_matrix(const LeCoefficients& le, double eta, doub
 std::vector<cplx> blade_compliance_diagonal(const Case& c, const std::vector<double>& gamma,
                                             double damping_frequency_ratio)
 {
+    if (c.iblade == 3) return modal_compliance_diagonal(c, gamma, damping_frequency_ratio);
     std::vector<double> g = c.dpi;
     for (double& x : g) x *= damping_frequency_ratio;
     std::vector<cplx> twist = blade_compliance(gamma, c.jrat, g);
@@ -156,6 +157,7 @@ std::vector<cplx> blade_compliance_diagonal(const Case& c, const std::vector<dou
 
 std::vector<cplx> support_on_twist(const Case& c, const std::vector<double>& support)
 {
+    if (c.iblade == 3) return family_support(c);
     const std::vector<BladeModeShape> modes = blade_modes(c);
     const std::size_t n = static_cast<std::size_t>(c.nblade), dim = n * modes.size();
     std::vector<cplx> a(dim * dim, cplx(0.0, 0.0));
@@ -222,8 +224,16 @@ FlutterInput flutter_input(const Case& c, const std::vector<PhaseResult>& phases
     return in;
 }
 
-CaseResult analyse_case(const Case& c, const CaseResult* reuse)
+FlutterInput case_flutter_input(const Case& c, const CaseResult& r,
+                                const std::vector<double>& support, double damping_frequency_ratio)
 {
+    if (c.iblade == 3) return strip_flutter_input(c, r.strips, 1.0, damping_frequency_ratio);
+    return flutter_input(c, r.phases, support, damping_frequency_ratio);
+}
+
+CaseResult analyse_case(const Case& c, const CaseResult* reuse, int nthreads)
+{
+    if (c.iblade == 3) return analyse_strip_case(c, reuse, nthreads);
     CaseResult out;
     if (c.iaero > 0) out.phases = aerodynamics(c, reuse, out);
     if (c.imech == 1 || c.imech == 2) {

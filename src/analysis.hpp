@@ -39,6 +39,11 @@ struct CaseResult {
     // p_r = -nu_r/(1+nu_r), nu_r = (mu/lam^2) C_M(beta_r)), r = 1..N; empty
     // when IAERO = 0. Drawn beside a mistuned locus.
     std::vector<cplx> tuned_p;
+    // IBLADE = 3 (docs/theory.md §8.2): every strip's phases (phases above are
+    // the reference, last, strip's) and the cascades they were computed for
+    // (the key under which a later analysis reuses a strip's set).
+    std::vector<std::vector<PhaseResult>> strips;
+    std::vector<Cascade> strip_cascades;
 };
 
 // Runs the case. Throws NumericalFailure (exit 3) or std::invalid_argument
@@ -46,7 +51,9 @@ struct CaseResult {
 // the leading-edge coefficients (and, for IAERO=2, C_M) of reuse->phases are
 // taken instead of being recomputed (a study that changed no aerodynamic input
 // of the coefficients; Eq. 13 is always re-applied with the case's ETA).
-CaseResult analyse_case(const Case& c, const CaseResult* reuse = nullptr);
+// IBLADE = 3 reuses each strip whose cascade is unchanged, and computes the
+// others' coefficients with nthreads workers (results identical for any count).
+CaseResult analyse_case(const Case& c, const CaseResult* reuse = nullptr, int nthreads = 1);
 
 // A blade mode's shape at the reference strip: translation h = q/c (towards
 // +Y) and twist alpha about the elastic axis. IBLADE = 1 has one mode, (0, 1);
@@ -78,6 +85,12 @@ std::vector<cplx> support_on_twist(const Case& c, const std::vector<double>& sup
 // (C_M(eta; beta_r); IBLADE = 2: every pair of blade modes).
 FlutterInput flutter_input(const Case& c, const std::vector<PhaseResult>& phases,
                            const std::vector<double>& support, double damping_frequency_ratio);
+
+// flutter_input for any blade model: IBLADE = 3 takes r.strips (its support is
+// always the family support of IMECH = 4, support is then unused), the others
+// r.phases.
+FlutterInput case_flutter_input(const Case& c, const CaseResult& r,
+                                const std::vector<double>& support, double damping_frequency_ratio);
 
 // The aerodynamics of the case's N phases at its RFREQ (Smith's or the
 // supplied coefficients), as analyse_case computes them.

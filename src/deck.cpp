@@ -133,7 +133,8 @@ Prescan prescan_group(const std::vector<std::string>& lines, std::size_t start,
     return ps;
 }
 
-nml::GroupSpec case_group(int asup_dim)
+// dims per index: blades (and ASUP's) asup_dim when the prescan knew NBLADE.
+nml::GroupSpec case_group(int asup_dim, int nblade_dim)
 {
     nml::GroupSpec spec;
     spec.name = "CASE";
@@ -141,12 +142,19 @@ nml::GroupSpec case_group(int asup_dim)
         nml::VarSpec vs;
         vs.name = v.name;
         vs.type = v.type;
-        if (v.rank == 1) vs.dims = {max_blades};
-        if (v.rank == 1 && index_first(v) == 0) {
-            vs.dims = {max_blades / 2 + 1};
-            vs.lower = {0};
+        for (const std::string& index : index_names(v)) {
+            const int blades = v.rank == 2 ? nblade_dim : max_blades;
+            vs.dims.push_back(index == "j"        ? max_strips
+                                  : index == "m"  ? max_modes
+                                  : index == "nd" ? blades / 2 + 1
+                                                  : blades);
+            vs.lower.push_back(index_lo(index));
         }
-        if (v.rank == 2) vs.dims = {asup_dim, asup_dim};
+        if (v.rank == 1 && index_first(v) != 0) vs.lower.clear();
+        if (std::string(v.name) == "ASUP") {
+            vs.dims = {asup_dim, asup_dim};
+            vs.lower.clear();
+        }
         spec.vars.push_back(vs);
     }
     return spec;
@@ -168,7 +176,9 @@ Case namelist_case(const std::vector<std::string>& lines, std::size_t start,
                              "allowed NBLADE <= " +
                              std::to_string(max_namelist_asup_blades) +
                              " with NAMELIST ASUP, or the card form's ASUP cards");
-    const nml::GroupSpec spec = case_group(dim);
+    const int blades = ps.nblade >= 2 && ps.nblade <= max_blades ? static_cast<int>(ps.nblade)
+                                                                 : max_blades;
+    const nml::GroupSpec spec = case_group(dim, blades);
     CaseInput in;
     std::size_t after = 0;
     nml::Group group;

@@ -25,6 +25,10 @@ namespace mistflut {
 // Largest NBLADE accepted (memory: a few N x N complex matrices).
 constexpr int max_blades = 2000;
 
+// Largest NSTRIP and NMODE accepted (IBLADE = 3).
+constexpr int max_strips = 200;
+constexpr int max_modes = 10;
+
 // Allowed NCOLL (collocation points of the legacy solution); the table's NCOLL
 // row and main's --ncoll check use these.
 constexpr int ncoll_min = kNcollMin;  // smith.hpp: the routine's own range
@@ -169,8 +173,17 @@ const DeckVariable* find_deck_variable(const std::string& name);
 // string values compare this way).
 std::string upper_trim(const std::string& s);
 
-// Index range of a rank-1 variable for NBLADE = nblade: 1..N (blades k,
-// phases r), except FND(nd), nd = 0..N/2 (nodal diameters).
+// The names of an array's indices, one per dimension: "k" blade, "r" phase,
+// "nd" nodal diameter, "l" blade (ASUP's second), "j" strip, "m" blade mode.
+std::vector<std::string> index_names(const DeckVariable& v);
+// The counts the indices run to, and index i's first and last value:
+// 1..N (k, l, r), 0..N/2 (nd), 1..NSTRIP (j), 1..NMODE (m).
+struct IndexCounts {
+    int nblade = 0, nstrip = 0, nmode = 0;
+};
+int index_lo(const std::string& index);
+int index_hi(const std::string& index, const IndexCounts& n);
+// The first index's range with NSTRIP, NMODE at their largest.
 int index_first(const DeckVariable& v);
 int index_last(const DeckVariable& v, int nblade);
 
@@ -178,7 +191,7 @@ int index_last(const DeckVariable& v, int nblade);
 std::string default_text(const DeckVariable& v);  // "1", "required if IAERO=1", "' '"
 std::string allowed_text(const DeckVariable& v);  // "0 <= MACH < 1", "one of RFREQ, ... or blank"
 std::string type_text(const DeckVariable& v);     // "int", "real", "complex", "string"
-std::string generic_name(const DeckVariable& v);  // "GAMMA(k)", "CMETA(r)", "ASUP(k,l)", "MACH"
+std::string generic_name(const DeckVariable& v);  // "GAMMA(k)", "ASUP(k,l)", "QMODE(j,m)"
 // The words after "v " in an enumeration meaning ("Smith's cascade theory"
 // for IAERO 1); the whole meaning when v is not listed.
 std::string choice_text(const DeckVariable& v, long long value);

@@ -7,7 +7,7 @@
 // A value rejected in A counts as given in C (no second "is missing" for it),
 // and a rule that depends on a rejected IAERO, IMECH, NMC or SWEEP is skipped.
 // Fails: DeckErrors, "FILE:LINE:COL: error: NAME = value what; allowed ...".
-#include "deck.hpp"
+#include "deck_builder.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -18,22 +18,8 @@
 
 namespace mistflut {
 
-namespace {
+namespace deck_detail {
 
-using nml::Pos;
-using nml::Type;
-using nml::Value;
-
-bool before(const Pos& a, const Pos& b)
-{
-    return a.line != b.line ? a.line < b.line : a.col < b.col;
-}
-
-std::string pos_text(const Pos& p) { return std::to_string(p.line) + ":" + std::to_string(p.col); }
-
-double number(const Value& v) { return v.type == Type::Integer ? static_cast<double>(v.i) : v.r; }
-
-// "GAMMA(3)", "ASUP(2,5)", "MACH".
 std::string element_name(const DeckVariable& dv, int k, int l)
 {
     if (dv.rank == 0) return dv.name;
@@ -41,18 +27,12 @@ std::string element_name(const DeckVariable& dv, int k, int l)
     return std::string(dv.name) + "(" + std::to_string(k) + "," + std::to_string(l) + ")";
 }
 
-// "NAME = value" as the deck gave it (a string without its card field's blanks).
 std::string said(const DeckVariable& dv, const GivenValue& g)
 {
     const std::string name = element_name(dv, g.k, g.l);
     if (g.value.type != Type::Character) return name + " = " + value_text(g.value);
     return name + " = '" + upper_trim(g.value.s) + "'";
 }
-
-struct Violations {
-    std::vector<nml::Error> list;
-    void add(const Pos& pos, const std::string& message) { list.emplace_back(pos, message); }
-};
 
 // Check A for one value; false when it is rejected.
 bool check_value(const GivenValue& g, Violations& bad)
@@ -102,64 +82,6 @@ bool check_value(const GivenValue& g, Violations& bad)
     return false;
 }
 
-class Builder {
-public:
-    explicit Builder(const CaseInput& in) : in_(in) { bad_.list = in.errors; }
-    Case build();
-
-private:
-    const CaseInput& in_;
-    Violations bad_;
-    std::set<const GivenValue*> rejected_;
-    std::set<std::string> given_bad_;  // names with a rejected value
-    std::map<std::string, const GivenValue*> scalar_;
-    std::map<std::string, std::map<int, const GivenValue*>> vec_;
-    std::map<std::pair<int, int>, const GivenValue*> asup_;
-    std::set<std::string> short_list_;
-    int n_ = 0;
-    std::optional<long long> iaero_, imech_, nmc_, iblade_;
-    std::optional<std::string> sweep_;  // "" when off; nullopt when rejected
-
-    bool has(const std::string& name) const { return scalar_.count(name) > 0; }
-    bool given(const std::string& name) const { return has(name) || given_bad_.count(name); }
-    const Value& value(const std::string& name) const { return scalar_.at(name)->value; }
-    double real(const std::string& name) const
-    {
-        return has(name) ? number(value(name)) : find_deck_variable(name)->value;
-    }
-    long long integer(const std::string& name) const
-    {
-        return has(name) ? value(name).i : static_cast<long long>(find_deck_variable(name)->value);
-    }
-    std::optional<long long> known(const std::string& name) const
-    {
-        if (given_bad_.count(name)) return std::nullopt;
-        return integer(name);
-    }
-    Pos where_absent(const std::string& name) const
-    {
-        auto it = in_.absent_at.find(name);
-        return it != in_.absent_at.end() ? it->second : in_.missing_at;
-    }
-
-    void check_each();
-    bool check_nblade();
-    void check_indices();
-    void check_lists();
-    void need(const std::string& name, const std::string& why);
-    void need_all(const std::string& name, const std::string& why);
-    void check_blades();
-    bool check_frequency_or_departure(const std::string& freq, const std::string& departure);
-    void check_required();
-    void check_sweep();
-    void check_studies();
-    void check_blade_model();
-    void throw_if_any();
-    const GivenValue* first_of(const std::string& name) const;
-    void assemble_blades(Case& c);
-    Case assemble();
-};
-
 void Builder::check_each()
 {
     for (const GivenValue& g : in_.given)
@@ -185,10 +107,16 @@ bool Builder::check_nblade()
     return false;
 }
 
+// The "(NBLADE = 12)" that follows an index's range in a message.
+std::string count_note(const std::string& index, const IndexCounts& n)
+{
+    if (index == "j") return " (NSTRIP = " + std::to_string(n.nstrip) + ")";
+    if (index == "m") return " (NMODE = " + std::to_string(n.nmode) + ")";
+    return " (NBLADE = " + std::to_string(n.nblade) + ")";
+}
+
 void Builder::check_indices()
 {
-    const std::string nb = " (NBLADE = " + std::to_string(n_) + ")";
-    const std::string to_n = std::to_string(n_);
     for (const GivenValue& g : in_.given) {
         if (rejected_.count(&g)) continue;
         const DeckVariable& dv = *find_deck_variable(g.name);
@@ -198,19 +126,16 @@ void Builder::check_indices()
             bad_.add(g.value.pos, s + ": " + g.name + " is not an array; allowed " + g.name);
             ok = false;
         }
-        const int first = index_first(dv), last = index_last(dv, n_);
-        if (dv.rank >= 1 && (g.k < first || g.k > last)) {
+        const std::vector<std::string> names = index_names(dv);
+        for (std::size_t d = 0; d < names.size(); ++d) {
+            const int at = d == 0 ? g.k : g.l, first = index_lo(names[d]);
+            const int last = index_hi(names[d], counts_);
+            if (at >= first && at <= last) continue;
             const std::string lo = std::to_string(first), hi = std::to_string(last);
-            const char* index = first == 0 ? "nd" : dv.type == Type::Complex ? "r" : "k";
             bad_.add(g.value.pos,
-                     s + ": index " + std::to_string(g.k) + " is outside " + lo + ".." + hi + nb +
-                         "; allowed " + lo + " <= " + index + " <= " + hi);
-            ok = false;
-        }
-        if (dv.rank == 2 && (g.l < 1 || g.l > n_)) {
-            bad_.add(g.value.pos,
-                     s + ": index " + std::to_string(g.l) + " is outside 1.." + to_n + nb +
-                         "; allowed 1 <= l <= " + to_n);
+                     s + ": index " + std::to_string(at) + " is outside " + lo + ".." + hi +
+                         count_note(names[d], counts_) + "; allowed " + lo + " <= " + names[d] +
+                         " <= " + hi);
             ok = false;
         }
         if (!ok) {
@@ -219,7 +144,8 @@ void Builder::check_indices()
         }
         if (dv.rank == 0) scalar_[g.name] = &g;
         if (dv.rank == 1) vec_[g.name][g.k] = &g;
-        if (dv.rank == 2) asup_[{g.k, g.l}] = &g;
+        if (dv.rank == 2) mat_[g.name][{g.k, g.l}] = &g;
+        if (g.name == "ASUP") asup_[{g.k, g.l}] = &g;
     }
 }
 
@@ -229,16 +155,23 @@ void Builder::check_lists()
     for (const ListGiven& l : in_.lists) {
         const DeckVariable* dv = find_deck_variable(l.name);
         if (!dv || dv->rank != 1 || dv->type == Type::Complex) continue;
-        const int all = index_last(*dv, n_) - index_first(*dv) + 1;
+        const std::string index = index_names(*dv).at(0);
+        const int all = index_hi(index, counts_) - index_lo(index) + 1;
         if (l.count >= static_cast<std::size_t>(all)) continue;
         short_list_.insert(l.name);
         const bool nd = index_first(*dv) == 0;
+        const bool own = index == "j" || index == "m";  // strips, modes (IBLADE = 3)
+        const std::string count = index == "j" ? "NSTRIP = " + std::to_string(counts_.nstrip)
+            : index == "m"                     ? "NMODE = " + std::to_string(counts_.nmode)
+                                               : "NBLADE = " + std::to_string(n_);
         bad_.add(
             l.pos,
             l.name + " = " + std::to_string(l.count) + " value" + (l.count == 1 ? "" : "s") +
-                " for NBLADE = " + std::to_string(n_) + "; allowed a list of all " +
-                std::to_string(all) + " values, or " + l.name +
-                (nd ? "(nd) = ... for single nodal diameters" : "(k) = ... for single blades"));
+                " for " + count + "; allowed a list of all " + std::to_string(all) +
+                " values, or " + l.name +
+                (own ? "(" + index + ") = ... for single " + (index == "j" ? "strips" : "modes")
+                     : nd ? std::string("(nd) = ... for single nodal diameters")
+                          : std::string("(k) = ... for single blades")));
     }
 }
 
@@ -257,7 +190,8 @@ void Builder::need_all(const std::string& name, const std::string& why)
     if (given_bad_.count(name) || short_list_.count(name)) return;
     const auto it = vec_.find(name);
     const DeckVariable& dv = *find_deck_variable(name);
-    for (int k = index_first(dv); k <= index_last(dv, n_); ++k)
+    const std::string index = index_names(dv).at(0);
+    for (int k = index_lo(index); k <= index_hi(index, counts_); ++k)
         if (it == vec_.end() || !it->second.count(k)) {
             bad_.add(
                 in_.missing_at,
@@ -330,9 +264,15 @@ void Builder::check_required()
                 : o == "IMECH"                               ? imech_
                                                              : iblade_;
             if (!v || !required_now(dv.rule, on, *v)) continue;
+            if (iblade_ && *iblade_ == 3 && replaced_by_strips(dv.name)) continue;
             const std::string when = " when " + std::string(on) + " = " + std::to_string(*v);
+            const std::string index = dv.rank == 1 ? index_names(dv).at(0) : "";
             if (dv.rank == 0)
                 need(dv.name, "required" + when);
+            else if (index == "j" || index == "m")
+                need_all(dv.name,
+                         "required for every " + index + " = 1.." +
+                             std::to_string(index_hi(index, counts_)) + when);
             else if (index_first(dv) == 0)
                 need_all(dv.name, "required for every nd = 0.." + std::to_string(n_ / 2) + when);
             else
@@ -456,6 +396,12 @@ Case Builder::build()
 {
     check_each();
     if (!check_nblade()) throw_if_any();
+    counts_ = {n_, max_strips, max_modes};
+    for (const char* count : {"NSTRIP", "NMODE"})
+        for (const GivenValue& g : in_.given)
+            if (g.name == count && !rejected_.count(&g) && g.k == 0)
+                (std::string(count) == "NSTRIP" ? counts_.nstrip : counts_.nmode) =
+                    static_cast<int>(g.value.i);
     check_indices();
     check_lists();
     iaero_ = known("IAERO");
@@ -468,6 +414,7 @@ Case Builder::build()
     if (sweep_ && !sweep_->empty()) check_sweep();
     check_studies();
     check_blade_model();
+    check_strip_model();
     throw_if_any();
     return assemble();
 }
@@ -576,7 +523,7 @@ Case Builder::assemble()
             c.asup[static_cast<std::size_t>(e.first.first - 1) * n_ + (e.first.second - 1)] =
                 number(e.second->value);
     }
-    if (c.imech == 4) {
+    if (c.imech == 4 && c.iblade != 3) {
         c.fnd.assign(static_cast<std::size_t>(n_ / 2 + 1), 0.0);
         for (const auto& e : vec_.at("FND")) c.fnd[e.first] = number(e.second->value);
     }
@@ -591,12 +538,13 @@ Case Builder::assemble()
     c.iterf = static_cast<int>(integer("ITERF"));
     c.ipk = static_cast<int>(integer("IPK"));
     c.npk = static_cast<int>(integer("NPK"));
+    if (c.iblade == 3) assemble_strips(c);
     return c;
 }
 
-}  // namespace
+}  // namespace deck_detail
 
-Case build_case(const CaseInput& in) { return Builder(in).build(); }
+Case build_case(const CaseInput& in) { return deck_detail::Builder(in).build(); }
 
 std::string upper_trim(const std::string& s)
 {
@@ -607,9 +555,9 @@ std::string upper_trim(const std::string& s)
     return t;
 }
 
-Case case_from_values(int number, const std::string& title, const Pos& where, bool card_form,
-                      const std::vector<GivenValue>& given, const Pos& missing_at,
-                      const std::map<std::string, Pos>& absent_at)
+Case case_from_values(int number, const std::string& title, const nml::Pos& where, bool card_form,
+                      const std::vector<GivenValue>& given, const nml::Pos& missing_at,
+                      const std::map<std::string, nml::Pos>& absent_at)
 {
     CaseInput in;
     in.number = number;

@@ -32,14 +32,16 @@ constexpr Range rfreq_range{0, 20, false, true};
 
 const char* const required_aero1 = "required if IAERO=1";
 const char* const required_ring = "required if IMECH in 1,2";
+const char* const strip_rule = "IBLADE=3 with IAERO=1";
 
 const std::vector<DeckVariable> table = {
     {"NBLADE", Type::Integer, 0, none, "required", closed(2, max_blades), false, "",
      "number of blades N"},
     {"FREF", Type::Real, 0, none, "mean of FBLADE, else required", positive, true, "Hz",
      "reference (datum) blade frequency w0/2pi"},
-    {"IBLADE", Type::Integer, 0, 1, nullptr, closed(1, 2), false, "",
-     "1 torsion only (the report); 2 bending-torsion typical section"},
+    {"IBLADE", Type::Integer, 0, 1, nullptr, closed(1, 3), false, "",
+     "1 torsion only (the report); 2 bending-torsion typical section; 3 modal blade on "
+     "aerodynamic strips (NSTRIP, NMODE)"},
     {"FBEND", Type::Real, 0, none, "required if IBLADE=2", positive, false, "Hz",
      "uncoupled bending frequency of the reference blade"},
     {"XALPHA",
@@ -66,6 +68,47 @@ const std::vector<DeckVariable> table = {
      "blade bending frequencies; alternative to GAMMAB (all N; IBLADE=2)"},
     {"DPIB", Type::Real, 1, 0, nullptr, at_least(0), false, "",
      "blade bending loss factor (IBLADE=2)"},
+    {"NSTRIP", Type::Integer, 0, none, "required if IBLADE=3", closed(1, max_strips), false, "",
+     "IBLADE=3: aerodynamic strips, root (j = 1) to tip (j = NSTRIP, the reference strip)"},
+    {"NMODE", Type::Integer, 0, none, "required if IBLADE=3", closed(1, max_modes), false, "",
+     "IBLADE=3: tuned blade modes"},
+    {"SDR", Type::Real, 1, none, strip_rule, positive, false, "m", "strip width dr_j"},
+    {"SCHORD", Type::Real, 1, none, strip_rule, positive, false, "m", "strip chord c_j"},
+    {"SRHO", Type::Real, 1, none, strip_rule, positive, false, "kg/m^3", "strip air density"},
+    {"SSOVERC", Type::Real, 1, none, strip_rule, soverc_range, false, "", "strip gap/chord s/c"},
+    {"SSTAGGR",
+     Type::Real,
+     1,
+     none,
+     strip_rule,
+     {0, 180, false, false},
+     false,
+     "deg",
+     "strip stagger from the tangential plane (as STAGGR)"},
+    {"SMACH",
+     Type::Real,
+     1,
+     0,
+     nullptr,
+     {0, 1, true, false},
+     false,
+     "",
+     "strip relative Mach number"},
+    {"SRFREQ", Type::Real, 1, none, strip_rule, rfreq_range, false, "",
+     "strip reduced frequency w0 c_j/U_j at FREF"},
+    {"SETA", Type::Real, 1, none, strip_rule, closed(0, 1), false, "",
+     "strip elastic axis, fraction of chord from the LE"},
+    {"FMODE", Type::Real, 1, none, "required if IBLADE=3", positive, false, "Hz",
+     "tuned blade mode frequency f_m"},
+    {"GMASS", Type::Real, 1, none, "required if IBLADE=3", positive, false, "kg m^2",
+     "generalised mass of mode m (shapes in m and rad)"},
+    {"QMODE", Type::Real, 2, 0, nullptr, any_finite, false, "m",
+     "mode m's translation at strip j (towards +Y)"},
+    {"AMODE", Type::Real, 2, 0, nullptr, any_finite, false, "rad",
+     "mode m's twist at strip j about the strip's elastic axis (nose-down)"},
+    {"GAMMAM", Type::Real, 2, 0, nullptr, above(-1), false, "",
+     "blade k, mode m: frequency departure (w_km/w_m)^2 - 1"},
+    {"DPIM", Type::Real, 2, 0, nullptr, at_least(0), false, "", "blade k, mode m: loss factor"},
     {"IAERO", Type::Integer, 0, 1, nullptr, closed(0, 3), false, "",
      "0 no aerodynamic coupling; 1 Smith's cascade theory; 2 supplied C_M(eta) (CMETA); "
      "3 supplied LE coefficients (CFA, CMA, CFQ, CMQ)"},
@@ -140,6 +183,8 @@ const std::vector<DeckVariable> table = {
     {"FND", Type::Real, 1, none, "required if IMECH=4", positive, false, "Hz",
      "tuned system frequency of the torsion family with nd nodal diameters, nd = 0..N/2 "
      "(all N/2+1)"},
+    {"FNDM", Type::Real, 2, none, "IMECH=4 with IBLADE=3", positive, false, "Hz",
+     "tuned system frequency of mode family m with nd nodal diameters (all nd = 0..N/2)"},
     {"IVEC", Type::Integer, 0, 1, nullptr, closed(0, 2), false, "",
      "eigenvectors printed: 0 none; 1 least stable; 2 all"},
     {"NMC", Type::Integer, 0, 0, nullptr, closed(0, 10000000), false, "",
@@ -225,19 +270,45 @@ std::string value_text(const nml::Value& v)
     return "";
 }
 
-int index_first(const DeckVariable& v) { return std::string(v.name) == "FND" ? 0 : 1; }
+std::vector<std::string> index_names(const DeckVariable& v)
+{
+    const std::string n = v.name;
+    if (v.rank == 0) return {};
+    if (n == "FND") return {"nd"};
+    if (n == "ASUP") return {"k", "l"};
+    if (n == "QMODE" || n == "AMODE") return {"j", "m"};
+    if (n == "GAMMAM" || n == "DPIM") return {"k", "m"};
+    if (n == "FNDM") return {"nd", "m"};
+    if (n == "FMODE" || n == "GMASS") return {"m"};
+    for (const char* strip :
+         {"SDR", "SCHORD", "SRHO", "SSOVERC", "SSTAGGR", "SMACH", "SRFREQ", "SETA"})
+        if (n == strip) return {"j"};
+    return {v.type == Type::Complex ? "r" : "k"};
+}
+
+int index_lo(const std::string& index) { return index == "nd" ? 0 : 1; }
+
+int index_hi(const std::string& index, const IndexCounts& n)
+{
+    if (index == "nd") return n.nblade / 2;
+    if (index == "j") return n.nstrip;
+    if (index == "m") return n.nmode;
+    return n.nblade;
+}
+
+int index_first(const DeckVariable& v) { return index_lo(index_names(v).at(0)); }
 
 int index_last(const DeckVariable& v, int nblade)
 {
-    return std::string(v.name) == "FND" ? nblade / 2 : nblade;
+    return index_hi(index_names(v).at(0), {nblade, max_strips, max_modes});
 }
 
 std::string generic_name(const DeckVariable& v)
 {
     if (v.rank == 0) return v.name;
-    if (index_first(v) == 0) return std::string(v.name) + "(nd)";
-    if (v.rank == 2) return std::string(v.name) + "(k,l)";
-    return std::string(v.name) + (v.type == Type::Complex ? "(r)" : "(k)");
+    std::string s = std::string(v.name) + "(";
+    for (const std::string& i : index_names(v)) s += (s.back() == '(' ? "" : ",") + i;
+    return s + ")";
 }
 
 std::string default_text(const DeckVariable& v)

@@ -392,7 +392,7 @@ static std::string eigen_section(const Case& c, const CaseResult& r)
                                        static_cast<int>(i + 1), fortran_f(m.p.real(), 9, 6).c_str(),
                                        m.p.imag() < 0 ? "-" : "+",
                                        fortran_f(std::fabs(m.p.imag()), 8, 6).c_str()));
-            if (c.iblade == 2)
+            if (c.iblade >= 2)
                 s += bending_torsion_shape(c, m);
             else
                 s += "   BLADE   AMPLITUDE   PHASE DEG         RE          IM\n";

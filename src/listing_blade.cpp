@@ -3,6 +3,7 @@
 
 #include "flutter.hpp"
 #include "listing.hpp"
+#include "listing_strips.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -28,6 +29,7 @@ std::string heading(const std::string& title)
 
 std::string blade_model_echo(const Case& c)
 {
+    if (c.iblade == 3) return strip_model_echo(c);
     if (c.iblade != 2) return "";
     auto row = [](const char* name) { return *find_deck_variable(name); };
     char buf[256];
@@ -60,6 +62,7 @@ std::string pk_echo(const Case& c)
 
 std::string bending_table(const Case& c)
 {
+    if (c.iblade == 3) return strip_tables(c);
     if (c.iblade != 2) return "";
     std::string s = heading("BLADE BENDING (IBLADE = 2)");
     s += "     K     GAMMAB(K)   FREQUENCY HZ    DPIB(K)\n";
@@ -70,16 +73,21 @@ std::string bending_table(const Case& c)
     return s;
 }
 
-std::string share_heading(const Case& c) { return c.iblade == 2 ? "    BEND    TORS" : ""; }
+std::string share_heading(const Case& c)
+{
+    return c.iblade == 2 ? "    BEND    TORS" : participation_heading(c);
+}
 
 std::string share_columns(const Case& c, const FlutterMode& m)
 {
+    if (c.iblade == 3) return participation_columns(c, m);
     if (c.iblade != 2 || m.share.size() != 2) return "";
     return fortran_f(m.share[0], 8, 4) + fortran_f(m.share[1], 8, 4);
 }
 
 std::string bending_torsion_shape(const Case& c, const FlutterMode& m)
 {
+    if (c.iblade == 3) return modal_shape(c, m);
     const int n = c.nblade;
     std::string s =
         "   BLADE   H AMPLITUDE    H PHASE DEG   ALPHA AMPLITUDE  ALPHA PHASE DEG"

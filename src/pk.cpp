@@ -2,6 +2,7 @@
 #include "pk.hpp"
 
 #include "failure.hpp"
+#include "strips.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -33,13 +34,18 @@ double overlap(const std::vector<cplx>& a, const std::vector<cplx>& b)
 FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
                             const FlutterMode& start, double damping_frequency_ratio)
 {
-    const double lam0 = c.rfreq;
+    // IBLADE = 3: lam is the frequency ratio w/w0 of every strip's
+    // coefficients (lam_j = ratio lam_j0), lam0 = 1 (docs/theory.md §8.2).
+    const bool strips = c.iblade == 3;
+    const double lam0 = strips ? 1.0 : c.rfreq;
     std::vector<cplx> shape = start.shape;
     double lam = lam0 * std::sqrt(1.0 + start.p).real();
     for (int it = 1; it <= pk_max_iterations; ++it) {
         Case s = c;
-        s.rfreq = lam;
-        const FlutterInput in = flutter_input(s, case_phases(s), support, damping_frequency_ratio);
+        if (!strips) s.rfreq = lam;
+        const FlutterInput in = strips
+            ? strip_flutter_input(c, strip_aerodynamics(c, lam, 1), lam, damping_frequency_ratio)
+            : flutter_input(s, case_phases(s), support, damping_frequency_ratio);
         const FlutterResult res = eigen_of(in, assemble_z_pk(in, lam0));
         // First pass: among the modes of the start's nodal diameter, the one
         // most nearly consistent (its frequency nearest lam/lam0); the report
@@ -68,7 +74,7 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
         shape = m.shape;
         if (std::fabs(next - lam) <= pk_tolerance * lam) {
             m.pk_iterations = it;
-            m.rfreq_mode = lam;
+            m.rfreq_mode = strips ? lam * c.rfreq : lam;  // IBLADE = 3: the reference strip's
             return m;
         }
         lam = next;

@@ -94,7 +94,7 @@ void compute(const std::vector<Case>& cases, int nthreads, std::vector<CaseResul
     progress_begin("cases analysed", n);
     parallel_for(static_cast<int>(n), nthreads, [&](int i) {
         try {
-            results[i] = analyse_case(cases[i]);
+            results[i] = analyse_case(cases[i], nullptr, n == 1 ? nthreads : 1);
         } catch (...) {
             rethrow_for_case(cases[i], std::current_exception());
         }

@@ -3,6 +3,7 @@
 
 #include "failure.hpp"
 #include "parallel.hpp"
+#include "pk.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -76,7 +77,7 @@ std::vector<StripModes> strip_modes(const Case& c, double ratio)
         s.eta = c.seta[j];
         s.lam = ratio * lam0;
         for (int m = 0; m < c.nmode; ++m) {
-            const std::size_t at = static_cast<std::size_t>(j) * c.nmode + m;
+            const std::size_t at = static_cast<std::size_t>(m) * c.nstrip + j;
             s.shapes.push_back(BladeModeShape{c.qmode[at] / chord, c.amode[at]});
         }
     }
@@ -187,6 +188,37 @@ FlutterInput strip_flutter_input(const Case& c, const std::vector<std::vector<Ph
     in.fref_hz = c.fref_hz;
     in.vectors = 2;
     return in;
+}
+
+std::vector<double> modal_departures(const Case& c, const std::vector<double>& gamma)
+{
+    std::vector<double> g;
+    for (int m = 0; m < c.nmode; ++m) g.insert(g.end(), gamma.begin(), gamma.end());
+    return g;
+}
+
+CaseResult analyse_strip_case(const Case& c, const CaseResult* reuse, int nthreads)
+{
+    CaseResult out;
+    if (c.iaero > 0) {
+        out.strips = strip_aerodynamics(c, 1.0, nthreads, reuse ? &reuse->strip_cascades : nullptr,
+                                        reuse ? &reuse->strips : nullptr);
+        for (int j = 0; j < c.nstrip; ++j) out.strip_cascades.push_back(strip_cascade(c, j));
+        out.phases = out.strips.back();
+        out.have_resonance = true;
+        out.resonance = acoustic_resonance(out.strip_cascades.back());
+        for (PhaseResult& ph : out.phases)
+            for (double b : {out.resonance.beta_plus, out.resonance.beta_minus})
+                if (std::fabs(std::remainder(ph.beta - b, 2.0 * pi)) <= 1.0 * deg)
+                    ph.near_resonance = true;
+    }
+    if (c.imech == 4) {
+        const std::vector<double> fnd(c.fndm.begin(), c.fndm.begin() + c.nblade / 2 + 1);
+        out.support = tuned_frequency_support(c.fmode[0], fnd, c.nblade);
+    }
+    out.eigen = flutter_eigen(strip_flutter_input(c, out.strips, 1.0, 1.0));
+    if (c.ipk == 1) make_frequency_consistent(c, out.support, out);
+    return out;
 }
 
 }  // namespace mistflut

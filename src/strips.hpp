@@ -65,6 +65,16 @@ FlutterInput strip_flutter_input(const Case& c, const std::vector<std::vector<Ph
 std::vector<cplx> modal_compliance_diagonal(const Case& c, const std::vector<double>& gamma,
                                             double damping_frequency_ratio);
 
+// Per-blade departures gamma_k (size N) as every mode's, mode-major N NMODE
+// (a Monte Carlo sample scatters each blade's stiffness, so all its modes).
+std::vector<double> modal_departures(const Case& c, const std::vector<double>& gamma);
+
+// analyse_case for IBLADE = 3: the strips' coefficients (reusing those of
+// reuse whose cascade is unchanged), the reference strip's resonance and
+// phase flags, the support of family 1 (IMECH = 4, for the listing), the
+// eigenproblem and, with IPK = 1, the consistent modes.
+CaseResult analyse_strip_case(const Case& c, const CaseResult* reuse, int nthreads);
+
 // IMECH = 4 per family: (NMODE N)^2 row-major, family m's block
 // (G_1/G_m)(FREF/f_m)^2 times tuned_frequency_support(f_m, FNDM(.,m)), zero
 // elsewhere and zero for IMECH = 0.

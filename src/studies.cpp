@@ -9,6 +9,7 @@
 #include "parallel.hpp"
 #include "pk.hpp"
 #include "progress.hpp"
+#include "strips.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -84,7 +85,7 @@ LeastStable least_from_eigenvalues(int n, const std::vector<cplx>& z,
 // of base (a Monte Carlo sample: only the blades differ).
 FlutterResult flutter_input_eigen(const Case& c, const CaseResult& base)
 {
-    return flutter_eigen(flutter_input(c, base.phases, base.support, 1.0));
+    return flutter_eigen(case_flutter_input(c, base, base.support, 1.0));
 }
 
 // The statistics of the samples' least damping (MonteCarloResult).
@@ -181,7 +182,7 @@ MonteCarloResult monte_carlo(const Case& c, const CaseResult& base, int nthreads
     // costs O(N^2) besides zgeev.
     // IBLADE = 2: the same with M N unknowns (the blade compliance is still
     // diagonal, bending then torsion; only the torsion part is sampled).
-    FlutterInput unit = flutter_input(c, base.phases, {}, 1.0);
+    FlutterInput unit = case_flutter_input(c, base, {}, 1.0);
     const int dim = n * unit.nmode;
     const std::size_t nn = static_cast<std::size_t>(dim) * dim;
     std::fill(unit.abar.begin(), unit.abar.end(), cplx(0.0, 0.0));
@@ -218,6 +219,7 @@ MonteCarloResult monte_carlo(const Case& c, const CaseResult& base, int nthreads
         if (c.ipk == 1) {  // the sample's report form, then its NPK modes made consistent
             Case s = c;
             s.gamma = gamma;
+            if (c.iblade == 3) s.gammam = modal_departures(c, gamma);
             CaseResult rs;
             rs.eigen = flutter_input_eigen(s, base);
             make_frequency_consistent(s, base.support, rs);
@@ -233,6 +235,7 @@ MonteCarloResult monte_carlo(const Case& c, const CaseResult& base, int nthreads
     summarise(mc);
     Case tuned = c;
     std::fill(tuned.gamma.begin(), tuned.gamma.end(), 0.0);
+    std::fill(tuned.gammam.begin(), tuned.gammam.end(), 0.0);
     if (c.ipk == 1) {
         CaseResult rt;
         rt.eigen = flutter_input_eigen(tuned, base);
@@ -240,7 +243,7 @@ MonteCarloResult monte_carlo(const Case& c, const CaseResult& base, int nthreads
         mc.tuned = least_stable(rt);
         return mc;
     }
-    const FlutterInput in = flutter_input(tuned, base.phases, base.support, 1.0);
+    const FlutterInput in = case_flutter_input(tuned, base, base.support, 1.0);
     const std::vector<cplx> zt = assemble_z(in);
     std::vector<cplx> values, vectors;
     complex_eigen(dim, zt, false, values, vectors);
@@ -269,7 +272,7 @@ IterfResult iterate_frequency(const Case& c, const CaseResult& one_shot)
         // Aerodynamics at fixed lam as the report; the ring and the damping
         // term move to f.
         r.support = support_compliance(s, f);
-        r.eigen = flutter_eigen(flutter_input(s, r.phases, r.support, f / c.fref_hz));
+        r.eigen = flutter_eigen(case_flutter_input(s, r, r.support, f / c.fref_hz));
         if (c.ipk == 1) make_frequency_consistent(s, r.support, r, f / c.fref_hz);
     }
     throw NumericalFailure(
