@@ -60,6 +60,11 @@ private:
     void read_coefficient_cards();
     void read_asup_cards();
     void read_fnd_cards();
+    void read_strip_cards();
+    void read_indexed(const char* format, const std::string& what, long long count,
+                      const char* first, long long first_hi, const char* second,
+                      long long second_hi, const std::vector<std::string>& names);
+    int nstrip_ = 0, nmode_ = 0;
 };
 
 nml::Error CardReader::on_card(const nml::Error& e) const
@@ -303,11 +308,67 @@ void CardReader::read_fnd_cards()
 {
     if (imech_ != 4) return;
     const int values = n_ / 2 + 1, ncards = (values + 6) / 7;
-    const std::string of = " of " + std::to_string(ncards);
-    for (int c = 0; c < ncards; ++c) {
-        const auto fc = read("(7F10.0)", "FND card " + std::to_string(c + 1) + of);
-        for (int j = 0; j < 7 && 7 * c + j < values; ++j) take("FND", fc[j], 7 * c + j);
+    const int families = iblade_ == 3 ? nmode_ : 1;  // IBLADE = 3: FNDM, family by family
+    for (int m = 1; m <= families; ++m) {
+        const std::string of = " of " + std::to_string(ncards) +
+            (iblade_ == 3 ? " of mode " + std::to_string(m) : "");
+        const std::string name = iblade_ == 3 ? "FNDM" : "FND";
+        for (int c = 0; c < ncards; ++c) {
+            const auto fc = read("(7F10.0)", name + " card " + std::to_string(c + 1) + of);
+            for (int j = 0; j < 7 && 7 * c + j < values; ++j)
+                take(name, fc[j], 7 * c + j, iblade_ == 3 ? m : 0);
+        }
     }
+}
+
+// Cards holding an index (and a second one) and values: count cards of
+// format, each (first, [second,] names...) at most once.
+void CardReader::read_indexed(const char* format, const std::string& what, long long count,
+                              const char* first, long long first_hi, const char* second,
+                              long long second_hi, const std::vector<std::string>& names)
+{
+    std::map<std::pair<long long, long long>, int> seen;
+    const std::string of = " of " + std::to_string(count);
+    for (long long c = 0; c < count; ++c) {
+        const auto f = read(format, what + " card " + std::to_string(c + 1) + of);
+        const long long k = card_integer(f[0], first, 1, first_hi, "", false);
+        const long long l = second ? card_integer(f[1], second, 1, second_hi, "", false) : 0;
+        if (seen.count({k, l}))
+            throw nml::Error(f[0].pos, what + " card for " + first + " = " + std::to_string(k) +
+                                           (second ? std::string(", ") + second + " = " +
+                                                         std::to_string(l)
+                                                   : std::string()) +
+                                           " repeats the card of line " +
+                                           std::to_string(seen[{k, l}]) +
+                                           "; allowed one card each");
+        seen[{k, l}] = static_cast<int>(next_);
+        const std::size_t v0 = second ? 2 : 1;
+        for (std::size_t i = 0; i < names.size(); ++i)
+            take(names[i], f[v0 + i], static_cast<int>(k), static_cast<int>(l));
+    }
+}
+
+// IBLADE = 3 (namelist/README.md): the strip-model card (4I5) NSTRIP, NMODE,
+// NSCARD, NMCARD; NSTRIP strip cards (I5, 8F8.0); NMODE mode cards (I5,
+// 2F10.0); NSCARD shape cards (2I5, 2F15.0); NMCARD blade-mode cards (2I5,
+// 2F10.0).
+void CardReader::read_strip_cards()
+{
+    if (iblade_ != 3) return;
+    const auto sm = read("(4I5)", "strip-model card");
+    take("NSTRIP", sm[0]);
+    take("NMODE", sm[1]);
+    nstrip_ = static_cast<int>(card_integer(sm[0], "NSTRIP", 1, max_strips, "", false));
+    nmode_ = static_cast<int>(card_integer(sm[1], "NMODE", 1, max_modes, "", false));
+    const long long nscard = card_integer(sm[2], "NSCARD", 0,
+                                          static_cast<long long>(nstrip_) * nmode_, "", true);
+    const long long nmcard =
+        card_integer(sm[3], "NMCARD", 0, static_cast<long long>(n_) * nmode_, "", true);
+    read_indexed("(I5,8F8.0)", "strip", nstrip_, "J", nstrip_, nullptr, 0,
+                 {"SDR", "SCHORD", "SRHO", "SSOVERC", "SSTAGGR", "SMACH", "SRFREQ", "SETA"});
+    read_indexed("(I5,2F10.0)", "mode", nmode_, "M", nmode_, nullptr, 0, {"FMODE", "GMASS"});
+    read_indexed("(2I5,2F15.0)", "shape", nscard, "J", nstrip_, "M", nmode_, {"QMODE", "AMODE"});
+    read_indexed("(2I5,2F10.0)", "blade-mode", nmcard, "K", n_, "M", nmode_, {"GAMMAM", "DPIM"});
 }
 
 void CardReader::read_all(CaseInput& in)
@@ -317,6 +378,7 @@ void CardReader::read_all(CaseInput& in)
     read_fixed_cards();
     read_bending_card();
     read_pk_card();
+    read_strip_cards();
     read_blade_cards();
     read_coefficient_cards();
     read_asup_cards();
