@@ -7,3 +7,6 @@ target_link_libraries(bench_flutter PRIVATE mf_flutter benchmark::benchmark)
 
 add_executable(bench_studies bench_studies.cpp)
 target_link_libraries(bench_studies PRIVATE mf_run benchmark::benchmark)
+
+add_executable(bench_strips bench_strips.cpp)
+target_link_libraries(bench_strips PRIVATE mf_run benchmark::benchmark)

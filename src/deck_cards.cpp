@@ -334,13 +334,12 @@ void CardReader::read_indexed(const char* format, const std::string& what, long 
         const long long k = card_integer(f[0], first, 1, first_hi, "", false);
         const long long l = second ? card_integer(f[1], second, 1, second_hi, "", false) : 0;
         if (seen.count({k, l}))
-            throw nml::Error(f[0].pos, what + " card for " + first + " = " + std::to_string(k) +
-                                           (second ? std::string(", ") + second + " = " +
-                                                         std::to_string(l)
-                                                   : std::string()) +
-                                           " repeats the card of line " +
-                                           std::to_string(seen[{k, l}]) +
-                                           "; allowed one card each");
+            throw nml::Error(f[0].pos,
+                             what + " card for " + first + " = " + std::to_string(k) +
+                                 (second ? std::string(", ") + second + " = " + std::to_string(l)
+                                         : std::string()) +
+                                 " repeats the card of line " + std::to_string(seen[{k, l}]) +
+                                 "; allowed one card each");
         seen[{k, l}] = static_cast<int>(next_);
         const std::size_t v0 = second ? 2 : 1;
         for (std::size_t i = 0; i < names.size(); ++i)
@@ -360,8 +359,8 @@ void CardReader::read_strip_cards()
     take("NMODE", sm[1]);
     nstrip_ = static_cast<int>(card_integer(sm[0], "NSTRIP", 1, max_strips, "", false));
     nmode_ = static_cast<int>(card_integer(sm[1], "NMODE", 1, max_modes, "", false));
-    const long long nscard = card_integer(sm[2], "NSCARD", 0,
-                                          static_cast<long long>(nstrip_) * nmode_, "", true);
+    const long long nscard =
+        card_integer(sm[2], "NSCARD", 0, static_cast<long long>(nstrip_) * nmode_, "", true);
     const long long nmcard =
         card_integer(sm[3], "NMCARD", 0, static_cast<long long>(n_) * nmode_, "", true);
     read_indexed("(I5,8F8.0)", "strip", nstrip_, "J", nstrip_, nullptr, 0,
