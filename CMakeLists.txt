@@ -46,7 +46,7 @@ add_library(mf_deck STATIC src/deck.cpp src/deck_table.cpp src/deck_check.cpp sr
 target_include_directories(mf_deck PUBLIC src)
 target_link_libraries(mf_deck PUBLIC namelist)
 
-add_library(mf_run STATIC src/analysis.cpp src/strips.cpp src/studies.cpp src/sweep.cpp src/listing.cpp src/listing_blade.cpp src/listing_strips.cpp src/pk.cpp src/tables.cpp src/plots.cpp src/study_plots.cpp src/plot_labels.cpp
+add_library(mf_run STATIC src/analysis.cpp src/strips.cpp src/studies.cpp src/sweep.cpp src/listing.cpp src/listing_blade.cpp src/listing_strips.cpp src/pk.cpp src/tables.cpp src/plots.cpp src/study_plots.cpp src/strip_plots.cpp src/plot_labels.cpp
             src/locus_labels.cpp src/gnuplot.cpp)
 target_include_directories(mf_run PUBLIC src)
 target_link_libraries(mf_run PUBLIC mf_deck mf_smith mf_ring mf_flutter Threads::Threads)

@@ -522,7 +522,7 @@ std::map<std::string, std::string> case_values(const Case& c)
     v["NUMBER"] = std::to_string(c.number);
     v["TITLE"] = gnuplot_quote("Case " + std::to_string(c.number) + ": " + c.title);
     v["NBLADE"] = std::to_string(c.nblade);
-    v["NDOF"] = std::to_string(c.iblade == 2 ? 2 : 1);  // unknowns per blade
+    v["NDOF"] = std::to_string(c.iblade == 3 ? c.nmode : c.iblade == 2 ? 2 : 1);  // per blade
     return v;
 }
 

@@ -9,6 +9,7 @@
 #include "parallel.hpp"
 #include "plots.hpp"
 #include "progress.hpp"
+#include "strip_plots.hpp"
 #include "studies.hpp"
 #include "tables.hpp"
 
@@ -131,6 +132,7 @@ std::string build_outputs(const RunOptions& opt, const std::vector<Case>& cases,
             for (const auto& f : tables) files[in_dir(opt.plot_dir, f.first)] = f.second;
             std::map<std::string, std::string> gp = case_plot_scripts(cases[i], results[i]);
             for (auto& f : study_plot_scripts(cases[i], studies[i])) gp.insert(std::move(f));
+            for (auto& f : strip_plot_scripts(cases[i], results[i])) gp.insert(std::move(f));
             for (auto& f : gp) {
                 scripts.push_back(f.first);
                 files[in_dir(opt.plot_dir, f.first)] = std::move(f.second);

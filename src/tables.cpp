@@ -62,7 +62,8 @@ void eigen_tables(const Case& c, const CaseResult& r, const std::string& pre,
     std::string& md = files[pre + "modes.csv"];
     std::string& hm = files[pre + "harmonics.csv"];
     ev = "index,nu_re,nu_im,p_re,p_im,freq_hz,logdec,stable,nd\n";
-    // IBLADE > 1: a trailing dof column, h (translation q/c) or alpha (twist).
+    // IBLADE > 1: a trailing dof column, h (translation q/c) or alpha (twist),
+    // or IBLADE = 3's mode number.
     const bool dof = c.iblade > 1;
     md = dof ? "index,blade,amp,phase_deg,dof\n" : "index,blade,amp,phase_deg\n";
     hm = "index,r,nd,strength\n";
@@ -88,7 +89,12 @@ void eigen_tables(const Case& c, const CaseResult& r, const std::string& pre,
             const double phase = phase_degrees(y);
             const std::size_t n = static_cast<std::size_t>(c.nblade);
             md += idx + "," + std::to_string(k % n + 1) + "," + num(std::abs(y)) + "," +
-                num(phase) + (dof ? (k < n ? ",h" : ",alpha") : "") + "\n";
+                num(phase) +
+                (!dof                ? ""
+                     : c.iblade == 3 ? "," + std::to_string(k / n + 1)  // the mode number
+                     : k < n         ? ",h"
+                                     : ",alpha") +
+                "\n";
         }
         for (std::size_t h = 0; h < m.harmonics.size(); ++h)
             hm += idx + "," + std::to_string(h + 1) + "," +
