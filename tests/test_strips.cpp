@@ -8,6 +8,7 @@
 #include "deck.hpp"
 #include "flutter.hpp"
 #include "pk.hpp"
+#include "strip_plots.hpp"
 #include "strips.hpp"
 
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <sstream>
 
 using namespace mistflut;
@@ -266,4 +268,65 @@ TEST(Strips, CoefficientsIndependentOfThreadsAndReused)
     const CaseResult again = analyse_case(moved, &one, 1);
     EXPECT_NE(again.strips[0][2].cm, one.strips[0][2].cm);
     EXPECT_EQ(again.strips[1][2].cm, one.strips[1][2].cm);
+}
+
+// The deck refuses what the strip model cannot mean (docs/theory.md §8.2):
+// a ring on a modal blade, a sweep of ETA, the single cascade's SOVERC beside
+// the strips, a strip variable without IBLADE = 3, and a strip table with a
+// strip missing. Each message names the rule.
+TEST(Strips, DeckRefusesWhatTheStripModelCannotMean)
+{
+    auto errors = [](const std::string& extra, int iblade = 3) {
+        const std::string text = iblade == 3
+            ? strip_deck(
+                  6, {400.0}, {0.2}, 2, [](int) { return tp125_strip(0.5, 0.3, {1.0}, {0.1}); },
+                  extra)
+            : "T\n&CASE NBLADE = 6, FREF = 1000., SOVERC = 1., STAGGR = 30., RFREQ = 1.,"
+              " ETA = 0.4, AMU = 0.5," +
+                extra + " /\n";
+        try {
+            read_deck(text, "test.nml", 1);
+        } catch (const nml::Error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_NE(errors(" IMECH = 3, ASUP(1,1) = 0.1,").find("allowed IMECH = 0 or 4"),
+              std::string::npos);
+    EXPECT_NE(errors(" SWEEP = 'ETA', SWFROM = 0.3, SWTO = 0.5, NSWEEP = 3,")
+                  .find("SWEEP = 'ETA' with IBLADE = 3"),
+              std::string::npos);
+    EXPECT_NE(errors(" SOVERC = 0.8,").find("has no effect when IBLADE = 3"), std::string::npos);
+    EXPECT_NE(errors(" SDR(1) = 0.1,", 1).find("has no effect unless IBLADE = 3"),
+              std::string::npos);
+    std::string one_strip_missing =
+        strip_deck(6, {400.0}, {0.2}, 2, [](int) { return tp125_strip(0.5, 0.3, {1.0}, {0.1}); });
+    const std::size_t at = one_strip_missing.find(", SETA(2) = 0.44");
+    ASSERT_NE(at, std::string::npos);
+    one_strip_missing.erase(at, std::string(", SETA(2) = 0.44").size());
+    try {
+        read_deck(one_strip_missing, "test.nml", 1);
+        ADD_FAILURE() << "a strip table without SETA(2) was accepted";
+    } catch (const nml::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("SETA(2) is missing"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(errors(""), "");
+}
+
+// The pictures of the strip model exist for IBLADE = 3 only, and carry the
+// mode shapes and every eigenvalue's participation inline.
+TEST(Strips, PicturesOfShapesAndParticipation)
+{
+    const Case c = one_case(strip_deck(6, {400.0, 1000.0}, {0.2, 0.01}, 2, [](int j) {
+        return tp125_strip(0.5, 0.3, {0.25 * j, 0.0}, {0.0, 0.5 * j});
+    }));
+    const CaseResult r = analyse_case(c);
+    const std::map<std::string, std::string> gp = strip_plot_scripts(c, r);
+    ASSERT_EQ(gp.count("case01_strip_modes.gp"), 1u);
+    ASSERT_EQ(gp.count("case01_participation.gp"), 1u);
+    // Strip 2's midpoint is 0.75 m with mode 1's q = 0.5 m and mode 2's twist 1 rad.
+    EXPECT_NE(gp.at("case01_strip_modes.gp").find("\n0.75,0.5,0,0,1\n"), std::string::npos);
+    Case torsion = c;
+    torsion.iblade = 1;
+    EXPECT_TRUE(strip_plot_scripts(torsion, r).empty());
 }
