@@ -1,10 +1,12 @@
 // The card form of one case (namelist/README.md, "The mistflut card deck"):
 // the control, cascade, ring and study cards, the bending card (IBLADE = 2),
-// the p-k card (IPK = 1), then NKCARD blade cards, the coefficient cards
-// (IAERO = 2, 3), NACARD ASUP cards and the FND cards (IMECH = 4). Each field becomes a GivenValue (a blank field is "not
-// given") and the case goes through
-// build_case like a NAMELIST case. Every message is prefixed with the case and
-// the card the line was read as: "case 1 ('TP125'), cascade card: MACH = ...".
+// the p-k card (IPK = 1), the strip-model, strip, mode, shape and blade-mode
+// cards (IBLADE = 3), then NKCARD blade cards, the coefficient cards (IAERO =
+// 2, 3), NACARD ASUP cards and the FND cards (IMECH = 4; FNDM per mode with
+// IBLADE = 3). Each field becomes a GivenValue (a blank field is "not given")
+// and the case goes through build_case like a NAMELIST case. Every message is
+// prefixed with the case and the card the line was read as:
+// "case 1 ('TP125'), cascade card: MACH = ...".
 #include "deck_cards.hpp"
 
 #include "cards.hpp"
