@@ -11,3 +11,6 @@ target_compile_definitions(bench_studies PRIVATE MF_SOURCE_DIR="${CMAKE_SOURCE_D
 
 add_executable(bench_forced bench_forced.cpp)
 target_link_libraries(bench_forced PRIVATE mf_run benchmark::benchmark)
+
+add_executable(bench_strips bench_strips.cpp)
+target_link_libraries(bench_strips PRIVATE mf_run benchmark::benchmark)

@@ -10,6 +10,7 @@
 #include "parallel.hpp"
 #include "plots.hpp"
 #include "progress.hpp"
+#include "strip_plots.hpp"
 #include "studies.hpp"
 #include "tables.hpp"
 
@@ -95,7 +96,7 @@ void compute(std::vector<Case>& cases, int nthreads, std::vector<CaseResult>& re
     progress_begin("cases analysed", n);
     parallel_for(static_cast<int>(n), nthreads, [&](int i) {
         try {
-            results[i] = analyse_case(cases[i]);
+            results[i] = analyse_case(cases[i], nullptr, n == 1 ? nthreads : 1);
         } catch (...) {
             rethrow_for_case(cases[i], std::current_exception());
         }
@@ -140,6 +141,7 @@ std::string build_outputs(const RunOptions& opt, const std::vector<Case>& cases,
             for (const auto& f : tables) files[in_dir(opt.plot_dir, f.first)] = f.second;
             std::map<std::string, std::string> gp = case_plot_scripts(cases[i], results[i]);
             for (auto& f : study_plot_scripts(cases[i], studies[i])) gp.insert(std::move(f));
+            for (auto& f : strip_plot_scripts(cases[i], results[i])) gp.insert(std::move(f));
             for (auto& f : gp) {
                 scripts.push_back(f.first);
                 files[in_dir(opt.plot_dir, f.first)] = std::move(f.second);
