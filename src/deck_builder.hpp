@@ -87,6 +87,7 @@ private:
     void throw_if_any();
     const GivenValue* first_of(const std::string& name) const;
     void assemble_blades(Case& c);
+    void assemble_studies(Case& c);
     Case assemble();
 };
 

@@ -493,9 +493,17 @@ Case Builder::assemble()
         c.fnd.assign(static_cast<std::size_t>(n_ / 2 + 1), 0.0);
         for (const auto& e : vec_.at("FND")) c.fnd[e.first] = number(e.second->value);
     }
+    assemble_studies(c);
+    if (c.iblade == 3) assemble_strips(c);
+    return c;
+}
+
+// The study, forced-response and arrangement inputs of the case.
+void Builder::assemble_studies(Case& c)
+{
     c.ivec = static_cast<int>(integer("IVEC"));
     c.nmc = static_cast<int>(*nmc_);
-    c.sigmaf = swept_real("SIGMAF");
+    c.sigmaf = !has("SIGMAF") && *sweep_ == "SIGMAF" ? number(value("SWFROM")) : real("SIGMAF");
     c.iseed = integer("ISEED");
     c.sweep = *sweep_;
     c.swfrom = real("SWFROM");
@@ -515,8 +523,6 @@ Case Builder::assemble()
     c.aflim = real("AFLIM");
     c.iarr = static_cast<int>(integer("IARR"));
     c.narr = static_cast<int>(integer("NARR"));
-    if (c.iblade == 3) assemble_strips(c);
-    return c;
 }
 
 }  // namespace deck_detail
