@@ -14,18 +14,14 @@ endif()
 
 set(mf_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                   -fno-omit-frame-pointer -g -O1)
-add_library(mf_fuzz_input STATIC ${CMAKE_SOURCE_DIR}/namelist/namelist.cpp
-                                 ${CMAKE_SOURCE_DIR}/namelist/numbers.cpp
-                                 ${CMAKE_SOURCE_DIR}/namelist/nearest.cpp
-                                 ${CMAKE_SOURCE_DIR}/namelist/cards.cpp
-                                 ${CMAKE_SOURCE_DIR}/src/deck.cpp
-                                 ${CMAKE_SOURCE_DIR}/src/deck_table.cpp
-                                 ${CMAKE_SOURCE_DIR}/src/deck_check.cpp
-                                 ${CMAKE_SOURCE_DIR}/src/deck_cards.cpp)
-# Parts split off the files above along their seams.
-target_sources(mf_fuzz_input PRIVATE ${CMAKE_SOURCE_DIR}/namelist/lexer.cpp
-                                     ${CMAKE_SOURCE_DIR}/namelist/values.cpp
-                                     ${CMAKE_SOURCE_DIR}/src/deck_values.cpp)
+# The readers' sources are those of the namelist and mf_deck libraries (one
+# list, so a file split off a reader cannot be missing here), compiled again
+# with the fuzzer's instrumentation.
+get_target_property(mf_fuzz_namelist_sources namelist SOURCES)
+get_target_property(mf_fuzz_deck_sources mf_deck SOURCES)
+list(TRANSFORM mf_fuzz_namelist_sources PREPEND ${CMAKE_SOURCE_DIR}/namelist/)
+list(TRANSFORM mf_fuzz_deck_sources PREPEND ${CMAKE_SOURCE_DIR}/)
+add_library(mf_fuzz_input STATIC ${mf_fuzz_namelist_sources} ${mf_fuzz_deck_sources})
 target_include_directories(mf_fuzz_input PUBLIC ${CMAKE_SOURCE_DIR}/namelist ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(mf_fuzz_input PRIVATE ${mf_fuzz_flags})
 
