@@ -110,6 +110,19 @@ double phase_degrees(cplx y)
     return a < -180.0 + 1e-6 ? a + 360.0 : a;
 }
 
+double shape_overlap(const std::vector<cplx>& a, const std::vector<cplx>& b)
+{
+    if (a.empty() || a.size() != b.size()) return -1.0;
+    cplx dot(0.0, 0.0);
+    double na = 0.0, nb = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        dot += std::conj(a[i]) * b[i];
+        na += std::norm(a[i]);
+        nb += std::norm(b[i]);
+    }
+    return na > 0.0 && nb > 0.0 ? std::abs(dot) / std::sqrt(na * nb) : -1.0;
+}
+
 int signed_nodal_diameter(int r, int nblade)
 {
     const int m = ((r % nblade) + nblade) % nblade;  // r = N is harmonic 0

@@ -59,6 +59,12 @@ struct FlutterResult {
 // given as +180, so listings do not flip sign on the last bit; 0 for zero.
 double phase_degrees(cplx y);
 
+// How alike two mode shapes are: |a^H b| / (|a| |b|), in [0, 1] (1: the same
+// shape up to a complex factor); -1 when they cannot be compared (sizes
+// differ, one is empty or zero). Used to follow a mode from one system to the
+// next (p-k iterations, sweep nodes).
+double shape_overlap(const std::vector<cplx>& a, const std::vector<cplx>& b);
+
 // Signed nodal diameter of harmonic r (1..N): r for r <= N/2, else r - N.
 int signed_nodal_diameter(int r, int nblade);
 

@@ -10,23 +10,6 @@
 
 namespace mistflut {
 
-namespace {
-
-// |a^H b| / (|a| |b|).
-double overlap(const std::vector<cplx>& a, const std::vector<cplx>& b)
-{
-    cplx dot(0.0, 0.0);
-    double na = 0.0, nb = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        dot += std::conj(a[i]) * b[i];
-        na += std::norm(a[i]);
-        nb += std::norm(b[i]);
-    }
-    return std::abs(dot) / std::sqrt(na * nb);
-}
-
-}  // namespace
-
 // In:  the case (RFREQ = lam0), its support compliance, a report-form mode
 //      with its shape.
 // Out: the mode of (Kbar - (mu/lam0^2) Abar(lam)) y = Omega^2 Mbar y with
@@ -76,7 +59,7 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
         for (const FlutterMode& x : res.modes) any_nd = any_nd || x.nd == start.nd;
         for (std::size_t j = 0; j < res.modes.size(); ++j) {
             const FlutterMode& x = res.modes[j];
-            double score = overlap(shape, x.shape);
+            double score = shape_overlap(shape, x.shape);
             if (it == 1) {
                 if (any_nd && x.nd != start.nd) continue;
                 score = -std::fabs(std::sqrt(1.0 + x.p).real() - lam / lam0);

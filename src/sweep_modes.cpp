@@ -25,20 +25,6 @@ std::vector<SweepMode> sweep_modes(const Case& c, const CaseResult& r)
 
 namespace {
 
-// |a^H b| / (|a| |b|); -1 when the shapes cannot be compared.
-double shape_overlap(const std::vector<cplx>& a, const std::vector<cplx>& b)
-{
-    if (a.empty() || a.size() != b.size()) return -1.0;
-    cplx dot(0.0, 0.0);
-    double na = 0.0, nb = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        dot += std::conj(a[i]) * b[i];
-        na += std::norm(a[i]);
-        nb += std::norm(b[i]);
-    }
-    return na > 0.0 && nb > 0.0 ? std::abs(dot) / std::sqrt(na * nb) : -1.0;
-}
-
 // The match of mode a of `from` in `to` by the rule of track_sweep_modes,
 // -1 when there is none. Scores are "higher is better": the overlap, or minus
 // the eigenvalue distance.
