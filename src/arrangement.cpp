@@ -4,7 +4,9 @@
 #include "arrangement.hpp"
 
 #include "failure.hpp"
+#include "forced.hpp"
 #include "pk.hpp"
+#include "strips.hpp"
 
 #include <cmath>
 #include <memory>
@@ -23,6 +25,20 @@ std::vector<T> permuted(const std::vector<T>& v, const Arrangement& order)
         throw std::invalid_argument("arranged_case: a per-blade input is not of size N");
     std::vector<T> out(v.size());
     for (std::size_t s = 0; s < order.size(); ++s) out[s] = v[order[s]];
+    return out;
+}
+
+// A modal per-blade input (mode-major, [m N + k]) permuted blade by blade
+// within each mode: slot s of mode m takes v[m N + order[s]].
+std::vector<double> permuted_modal(const std::vector<double>& v, const Arrangement& order)
+{
+    const std::size_t n = order.size();
+    if (v.empty()) return v;
+    if (n == 0 || v.size() % n != 0)
+        throw std::invalid_argument("arranged_case: a per-blade modal input is not of size M N");
+    std::vector<double> out(v.size());
+    for (std::size_t m = 0; m < v.size() / n; ++m)
+        for (std::size_t s = 0; s < n; ++s) out[m * n + s] = v[m * n + order[s]];
     return out;
 }
 
@@ -49,7 +65,7 @@ class ReportFormLeastDamping {
 public:
     ReportFormLeastDamping(const Case& c, const CaseResult& base)
     {
-        FlutterInput in = flutter_input(c, base.phases, {}, 1.0);
+        FlutterInput in = blade_input(c, base);
         n_ = in.nblade;
         m_ = in.nmode;
         dim_ = static_cast<std::size_t>(n_) * m_;
@@ -70,8 +86,8 @@ public:
         std::fill(aero.abar.begin(), aero.abar.end(), cplx(0.0, 0.0));
         for (std::size_t i = 0; i < dim_; ++i) aero.abar[i * dim_ + i] = 1.0;
         aero_ = assemble_z(aero);
-        if (base.support.empty()) return;
-        support_ = support_on_twist(c, base.support);
+        support_ = support_of(c, base);
+        if (support_.empty()) return;
         support_aero_.assign(dim_ * dim_, cplx(0.0, 0.0));
         for (std::size_t i = 0; i < dim_; ++i)
             for (std::size_t k = 0; k < dim_; ++k) {
@@ -118,6 +134,24 @@ public:
     }
 
 private:
+    // The case's flutter input without its support: the blade compliance D
+    // alone (IBLADE = 3: the modal blades on the case's strips, IMECH 0).
+    static FlutterInput blade_input(const Case& c, const CaseResult& base)
+    {
+        if (c.iblade != 3) return flutter_input(c, base.phases, {}, 1.0);
+        Case free = c;
+        free.imech = 0;
+        return case_flutter_input(free, base, {}, 1.0);
+    }
+
+    // S, (MN)^2 row-major, empty without support (IBLADE = 3: IMECH = 4's family support).
+    static std::vector<cplx> support_of(const Case& c, const CaseResult& base)
+    {
+        if (c.iblade == 3) return c.imech == 4 ? family_support(c) : std::vector<cplx>{};
+        if (base.support.empty()) return {};
+        return support_on_twist(c, base.support);
+    }
+
     int n_ = 0, m_ = 1;
     std::size_t dim_ = 0;
     std::vector<cplx> diag_;          // D of the deck's blades, mode-major
@@ -132,7 +166,7 @@ private:
 CaseResult arranged_result(const Case& s, const CaseResult& base)
 {
     CaseResult r;
-    r.eigen = flutter_eigen(flutter_input(s, base.phases, base.support, 1.0));
+    r.eigen = flutter_eigen(case_flutter_input(s, base, base.support, 1.0));
     if (s.ipk == 1) make_frequency_consistent(s, base.support, r);
     return r;
 }
@@ -155,11 +189,26 @@ Case arranged_case(const Case& c, const Arrangement& order)
     s.jrat = permuted(c.jrat, order);
     s.gammab = permuted(c.gammab, order);
     s.dpib = permuted(c.dpib, order);
+    s.gammam = permuted_modal(c.gammam, order);
+    s.dpim = permuted_modal(c.dpim, order);
     std::vector<int> deck(n);
     for (std::size_t k = 0; k < n; ++k)
         deck[k] = c.arrangement.empty() ? static_cast<int>(k) + 1 : c.arrangement[k];
     s.arrangement = permuted(deck, order);
     return s;
+}
+
+ArrangementObjective amplification_objective(const Case& c, const CaseResult& base)
+{
+    return [c, &base](const Arrangement& order) {
+        return -forced_response(arranged_case(c, order), base).amp.af;
+    };
+}
+
+ArrangementObjective arrangement_objective(const Case& c, const CaseResult& base)
+{
+    if (c.iforce == 1) return amplification_objective(c, base);
+    return least_damping_objective(c, base);
 }
 
 ArrangementObjective least_damping_objective(const Case& c, const CaseResult& base)
@@ -180,8 +229,7 @@ LeastStable arrangement_least(const Case& c, const CaseResult& base, const Arran
 ArrangementResult arrange_blades(const Case& c, const CaseResult& base, int nthreads,
                                  const ArrangementOptions& options)
 {
-    ArrangementResult a =
-        search_arrangements(c, least_damping_objective(c, base), options, nthreads);
+    ArrangementResult a = search_arrangements(c, arrangement_objective(c, base), options, nthreads);
     a.given_least = arrangement_least(c, base, a.given);
     a.best_least = arrangement_least(c, base, a.best);
     a.worst_least = arrangement_least(c, base, a.worst);

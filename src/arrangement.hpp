@@ -1,6 +1,7 @@
 // The arrangement of given blades round the disk (IARR = 1; docs/theory.md
 // §8.4): which order of the deck's blades over the N slots gives the largest
-// least damping max(min Im p). Rotating an arrangement changes no eigenvalue
+// least damping max(min Im p), or with IFORCE = 1 the smallest amplification
+// factor AF (score -AF). Rotating an arrangement changes no eigenvalue
 // (every coupling is circulant), so slot 1 keeps deck blade 1 and there are
 // (N-1)! distinct arrangements: all of them are evaluated when (N-1)! <=
 // max_exhaustive_arrangements (N <= 9), otherwise a seeded search (pairwise
@@ -22,7 +23,8 @@ namespace mistflut {
 using Arrangement = std::vector<int>;
 
 // The case with its blades fitted as order says: every per-blade input (GAMMA,
-// DPI, JRAT; IBLADE = 2: GAMMAB, DPIB) of slot s is that of blade order[s].
+// DPI, JRAT; IBLADE = 2: GAMMAB, DPIB; IBLADE = 3: GAMMAM(k,m), DPIM(k,m) of
+// every mode) of slot s is that of blade order[s].
 // The one place that says which inputs travel with a blade. c.arrangement
 // records the deck blades (1-based) at each slot (composed when c is arranged
 // already). Throws std::invalid_argument when order is not a permutation of 0..N-1.
@@ -38,8 +40,19 @@ using ArrangementObjective = std::function<double(const Arrangement&)>;
 // form: Z = (D + S)(M + A) with D, M the blades' compliance diagonal and mass
 // blocks, permuted, and S A formed once, so one evaluation costs an O((MN)^2)
 // assembly and one eigenvalues-only zgeev. IPK = 1: each arrangement's modes
-// made consistent (pk.hpp), as the case's own run.
+// made consistent (pk.hpp), as the case's own run. IBLADE = 3: D from the
+// strips' modal blades (case_flutter_input), S the IMECH = 4 family support.
+// Throws std::logic_error when the blade compliance is not diagonal.
 ArrangementObjective least_damping_objective(const Case& c, const CaseResult& base);
+
+// IFORCE = 1: score = -AF, the amplification factor of the arranged rotor by
+// forced_response (forced.hpp; one zgeev with left and right vectors plus the
+// tuned wave's M x M problem per evaluation).
+ArrangementObjective amplification_objective(const Case& c, const CaseResult& base);
+
+// The objective of IARR = 1: amplification_objective when IFORCE = 1, else
+// least_damping_objective.
+ArrangementObjective arrangement_objective(const Case& c, const CaseResult& base);
 
 // The least stable mode of an arrangement (min Im p, frequency, nodal
 // diameter) through the case's own eigen driver on arranged_case(c, order).
@@ -86,8 +99,8 @@ Arrangement random_arrangement(long long iseed, long long sample, int nblade);
 ArrangementResult search_arrangements(const Case& c, const ArrangementObjective& score,
                                       const ArrangementOptions& options, int nthreads);
 
-// IARR = 1 for case c with its own result base: the search with the least
-// damping, and the least stable modes of the as-given, best and worst arrangements.
+// IARR = 1 for case c with its own result base: the search with
+// arrangement_objective (least damping, or -AF when IFORCE = 1), and the least stable modes of the as-given, best and worst arrangements.
 ArrangementResult arrange_blades(const Case& c, const CaseResult& base, int nthreads,
                                  const ArrangementOptions& options = {});
 

@@ -35,6 +35,11 @@ bool identical_blades(const Case& c)
     for (const std::vector<double>* v : {&c.gamma, &c.dpi, &c.jrat, &c.gammab, &c.dpib})
         for (double x : *v)
             if (x != v->front()) return false;
+    // IBLADE = 3: GAMMAM(k,m), DPIM(k,m), mode-major [m N + k].
+    const std::size_t n = static_cast<std::size_t>(c.nblade);
+    for (const std::vector<double>* v : {&c.gammam, &c.dpim})
+        for (std::size_t i = 0; n > 0 && i < v->size(); ++i)
+            if ((*v)[i] != (*v)[i - i % n]) return false;
     return true;
 }
 
@@ -76,8 +81,9 @@ void check_arrangement(const CaseInput& in, const Case& c, std::vector<nml::Erro
                          "circulant ASUP, or IMECH 0, 1, 2, 4");
     if (c.nblade >= 3 && identical_blades(c))
         bad.emplace_back(at,
-                         "IARR = 1 with identical blades (GAMMA, DPI, JRAT equal for every "
-                         "blade) makes every arrangement the same rotor; allowed IARR = 1 "
+                         "IARR = 1 with identical blades (GAMMA, DPI, JRAT and the blade "
+                         "model's GAMMAB, DPIB or GAMMAM, DPIM equal for every blade) makes every "
+                         "arrangement the same rotor; allowed IARR = 1 "
                          "with blades that differ");
 }
 

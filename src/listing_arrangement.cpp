@@ -75,12 +75,27 @@ std::string least_row(const char* label, const LeastStable& l)
                 fortran_f(l.freq_hz, 10, 3).c_str(), l.nd);
 }
 
+// IFORCE = 1: the sample's amplification factors AF = -score.
+std::string af_distribution_text(const ArrangementResult& a)
+{
+    std::string s = text(
+        "    AMPLIFICATION FACTOR: MEAN %s   STD DEV %s   PERCENTILES  5: %s   50: %s   95: %s\n",
+        fortran_f(-a.mean, 11, 6).c_str(), fortran_f(a.stddev, 11, 6).c_str(),
+        fortran_f(-a.p95, 11, 6).c_str(), fortran_f(-a.p50, 11, 6).c_str(),
+        fortran_f(-a.p05, 11, 6).c_str());
+    return s +
+        text("    RANDOM ARRANGEMENTS WITH A SMALLER AMPLIFICATION FACTOR THAN THE AS-GIVEN:"
+             " %d OF %d\n",
+             a.better_than_given, static_cast<int>(a.random_scores.size()));
+}
+
 std::string distribution_text(const Case& c, const ArrangementResult& a)
 {
     std::string s = text(
         "  NARR = %d RANDOM ARRANGEMENTS: SLOT 1 BLADE 1, SLOTS 2..N SHUFFLED"
         " (MT19937_64 PER SAMPLE, FISHER-YATES)\n",
         c.narr);
+    if (c.iforce == 1) return s + af_distribution_text(a);
     s += text("    MEAN %s   STD DEV %s   PERCENTILES  5: %s   50: %s   95: %s\n",
               fortran_f(a.mean, 11, 6).c_str(), fortran_f(a.stddev, 11, 6).c_str(),
               fortran_f(a.p05, 11, 6).c_str(), fortran_f(a.p50, 11, 6).c_str(),
@@ -117,6 +132,32 @@ std::string slot_table(const Case& c, const ArrangementResult& a)
     return s;
 }
 
+// IFORCE = 1: the objective, search, rows and distribution in the
+// amplification factor AF = -score, with each arrangement's least damping.
+std::string af_objective_text(const Case& c, const ArrangementResult& a)
+{
+    std::string s =
+        "  OBJECTIVE: THE SMALLEST AMPLIFICATION FACTOR AF (LARGEST BLADE PEAK OVER THE"
+        " TUNED PEAK, IFORCE = 1) OVER THE ARRANGEMENTS\n";
+    s += search_text(c, a);
+    s += "                          AMPLIFICATION FACTOR    MIN IM P    FREQ HZ    ND\n";
+    auto row = [&](const char* label, double score, const LeastStable& l) {
+        return text("  %-22s %s     %s %s %5d\n", label, fortran_f(-score, 12, 6).c_str(),
+                    fortran_f(l.min_damping, 12, 6).c_str(), fortran_f(l.freq_hz, 10, 3).c_str(),
+                    l.nd);
+    };
+    s += row("AS GIVEN (DECK ORDER)", a.given_score, a.given_least);
+    s += row(a.exhaustive ? "BEST (PROVED)" : "BEST FOUND", a.best_score, a.best_least);
+    s += row(a.exhaustive ? "WORST (PROVED)" : "WORST FOUND", a.worst_score, a.worst_least);
+    s += text(
+        "  AMPLIFICATION FACTOR: THE BEST LOWERS IT BY %s FROM THE AS-GIVEN; THE WORST"
+        " RAISES IT BY %s\n",
+        fortran_f(a.best_score - a.given_score, 11, 6).c_str(),
+        fortran_f(a.given_score - a.worst_score, 11, 6).c_str());
+    if (!a.random_scores.empty()) s += distribution_text(c, a);
+    return s + slot_table(c, a);
+}
+
 }  // namespace
 
 std::string arrangement_echo(const Case& c)
@@ -138,6 +179,7 @@ std::string arrangement_note(const Case& c)
 std::string arrangement_section(const Case& c, const ArrangementResult& a)
 {
     std::string s = heading("ARRANGEMENT OF THE GIVEN BLADES (IARR = 1)");
+    if (c.iforce == 1) return s + af_objective_text(c, a);
     s += "  OBJECTIVE: THE LARGEST LEAST DAMPING MIN IM P OVER THE ARRANGEMENTS (IM P > 0 IS"
          " STABLE, P = -NU/(1+NU))\n";
     s += search_text(c, a);

@@ -25,6 +25,7 @@ mf_test(test_studies mf_run)
 mf_test(test_sweep mf_run)
 mf_test(test_forced mf_run)
 mf_test(test_arrangement mf_run)
+mf_test(test_arrangement_models mf_run)
 mf_test(test_vg_plots mf_run)
 
 # Regression: every reference deck against its stored listing (label
