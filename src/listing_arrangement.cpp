@@ -117,10 +117,29 @@ std::string distribution_text(const Case& c, const ArrangementResult& a)
     return s;
 }
 
+// IBLADE = 3: the blades by slot, a row per slot and blade mode (GAMMAM,
+// the mode's frequency FMODE(M) sqrt(1 + GAMMAM), DPIM).
+std::string modal_slot_table(const Case& c, const ArrangementResult& a)
+{
+    const std::size_t n = static_cast<std::size_t>(c.nblade);
+    std::string s = "  BLADES BY SLOT (K: DECK BLADE NUMBER, M: BLADE MODE)\n";
+    s += "     SLOT  K BEST     M   GAMMAM(K,M)   FREQUENCY HZ   DPIM(K,M)  K WORST\n";
+    for (std::size_t k = 0; k < n; ++k)
+        for (int m = 0; m < c.nmode; ++m) {
+            const double g = c.gammam[m * n + k];
+            s += text("  %7zu %7d %5d %s %s %s %8d\n", k + 1, a.best[k] + 1, m + 1,
+                      fortran_f(g, 13, 7).c_str(),
+                      fortran_f(c.fmode[m] * std::sqrt(1.0 + g), 14, 3).c_str(),
+                      fortran_f(c.dpim[m * n + k], 11, 6).c_str(), a.worst[k] + 1);
+        }
+    return s;
+}
+
 // The blades by slot: the best arrangement (c is the case in it) with its
 // blades' inputs, and the worst's deck blades.
 std::string slot_table(const Case& c, const ArrangementResult& a)
 {
+    if (c.iblade == 3) return modal_slot_table(c, a);
     std::string s = "  BLADES BY SLOT (K: DECK BLADE NUMBER)\n";
     s += "     SLOT  K BEST      GAMMA(K)   FREQUENCY HZ     DPI(K)    JRAT(K)  K WORST\n";
     for (int k = 0; k < c.nblade; ++k)
