@@ -46,7 +46,7 @@ set arrow 4 from worst, graph 0 to worst, graph 1 nohead front lw 2 lc rgb "#b05
 set label 1 "%{BOUNDLABEL}" at %{BOUNDARY}, graph 0.97 center front font ",9" tc rgb "#c00000"
 set label 2 sprintf("as given: %.4g", given) at given, graph 0.91 left offset char 0.5,0 front font ",9"
 set label 3 sprintf("%{BESTWORD}: %.4g", best) at best, graph 0.85 right offset char -0.5,0 front font ",9" tc rgb "#2a8a2a"
-set label 4 sprintf("%{WORSTWORD}: %.4g", worst) at worst, graph 0.79 left offset char 0.5,0 front font ",9" tc rgb "#b05a00"
+set label 4 sprintf("%{WORSTWORD}: %.4g", worst) at worst, graph 0.79 %{WORSTSIDE} front font ",9" tc rgb "#b05a00"
 do for [ext in "png svg"] {
     eval term_cmd(ext)
     set output out.".".ext
@@ -75,6 +75,8 @@ std::map<std::string, std::string> arrangement_plot_scripts(const Case& c, const
                      : "least damping min Im p   (< 0 flutters)";
     v["BOUNDARY"] = af ? "1" : "0";
     v["BOUNDLABEL"] = af ? "tuned" : "flutter | stable";
+    // The worst lies at the right end for AF: its label goes to the line's left.
+    v["WORSTSIDE"] = af ? "right offset char -0.5,0" : "left offset char 0.5,0";
     std::string sample;
     for (double x : a.random_scores) sample += number(sign * x) + "\n";
     v["SAMPLE"] = sample;
