@@ -78,6 +78,7 @@ private:
     void check_studies();
     void check_blade_model();
     void check_forced();
+    void check_force_shape();
     // IBLADE = 3 (deck_check_strips.cpp).
     void check_strip_model();
     void assemble_strips(Case& c);

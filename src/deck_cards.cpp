@@ -66,6 +66,7 @@ private:
     void read_asup_cards();
     void read_fnd_cards();
     void read_strip_cards();
+    void read_modal_force_cards();
     void read_indexed(const char* format, const std::string& what, long long count,
                       const char* first, long long first_hi, const char* second,
                       long long second_hi, const std::vector<std::string>& names);
@@ -223,13 +224,15 @@ void CardReader::read_pk_card()
 }
 
 // IFORCE = 1: the forced card (3I5, 3F10.0): EO, NFRF, IWORST, FRFROM,
-// FRTO, AFLIM; then the force-shape card (4F15.0): FEXCH, FEXCA (re, im).
+// FRTO, AFLIM; then the force-shape card (4F15.0): FEXCH, FEXCA (re, im),
+// except for IBLADE = 3, whose modal-force cards follow its mode cards.
 void CardReader::read_forced_cards()
 {
     if (iforce_ != 1) return;
     const auto fc = read("(3I5,3F10.0)", "forced card");
     const char* names[] = {"EO", "NFRF", "IWORST", "FRFROM", "FRTO", "AFLIM"};
     for (int i = 0; i < 6; ++i) take(names[i], fc[i]);
+    if (iblade_ == 3) return;
     const auto sc = read("(4F15.0)", "force-shape card");
     take_complex("FEXCH", sc[0], sc[1], 0);
     take_complex("FEXCA", sc[2], sc[3], 0);
@@ -377,10 +380,29 @@ void CardReader::read_indexed(const char* format, const std::string& what, long 
     }
 }
 
+// IBLADE = 3 with IFORCE = 1: NMODE modal-force cards (I5, 2F15.0): M,
+// FEXCM(M) re, im; each mode once, any order (both parts blank: not given).
+void CardReader::read_modal_force_cards()
+{
+    std::map<long long, int> seen;
+    const std::string of = " of " + std::to_string(nmode_);
+    for (int c = 0; c < nmode_; ++c) {
+        const auto f = read("(I5,2F15.0)", "modal-force card " + std::to_string(c + 1) + of);
+        const long long m = card_integer(f[0], "M", 1, nmode_, " (NMODE)", false);
+        if (seen.count(m))
+            throw nml::Error(f[0].pos,
+                             "M = " + std::to_string(m) + " repeats the modal-force card of line " +
+                                 std::to_string(seen[m]) +
+                                 "; allowed one modal-force card per mode");
+        seen[m] = static_cast<int>(next_);
+        take_complex("FEXCM", f[1], f[2], static_cast<int>(m));
+    }
+}
+
 // IBLADE = 3 (namelist/README.md): the strip-model card (4I5) NSTRIP, NMODE,
 // NSCARD, NMCARD; NSTRIP strip cards (I5, 8F8.0); NMODE mode cards (I5,
-// 2F10.0); NSCARD shape cards (2I5, 2F15.0); NMCARD blade-mode cards (2I5,
-// 2F10.0).
+// 2F10.0); with IFORCE = 1 NMODE modal-force cards (I5, 2F15.0); NSCARD shape
+// cards (2I5, 2F15.0); NMCARD blade-mode cards (2I5, 2F10.0).
 void CardReader::read_strip_cards()
 {
     if (iblade_ != 3) return;
@@ -396,6 +418,7 @@ void CardReader::read_strip_cards()
     read_indexed("(I5,8F8.0)", "strip", nstrip_, "J", nstrip_, nullptr, 0,
                  {"SDR", "SCHORD", "SRHO", "SSOVERC", "SSTAGGR", "SMACH", "SRFREQ", "SETA"});
     read_indexed("(I5,2F10.0)", "mode", nmode_, "M", nmode_, nullptr, 0, {"FMODE", "GMASS"});
+    if (iforce_ == 1) read_modal_force_cards();
     read_indexed("(2I5,2F15.0)", "shape", nscard, "J", nstrip_, "M", nmode_, {"QMODE", "AMODE"});
     read_indexed("(2I5,2F10.0)", "blade-mode", nmcard, "K", n_, "M", nmode_, {"GAMMAM", "DPIM"});
 }

@@ -308,7 +308,8 @@ void Builder::check_blade_model()
 
 // IFORCE = 1 needs EO (0..N-1) and the report form (IPK = 0); IWORST = 1
 // needs SIGMAF > 0; a band FRFROM < FRTO; FEXCH only with IBLADE = 2; the
-// forced-response variables do nothing without IFORCE = 1 (AFLIM without NMC).
+// forced-response variables do nothing without IFORCE = 1 (AFLIM without NMC);
+// the force shape of its blade model (check_force_shape).
 void Builder::check_forced()
 {
     const bool on = has("IFORCE") && integer("IFORCE") == 1;
@@ -321,8 +322,14 @@ void Builder::check_forced()
     if (!on) {
         for (const char* v : {"EO", "FEXCH", "FEXCA", "FRFROM", "FRTO", "NFRF", "IWORST", "AFLIM"})
             no_effect(v, "IFORCE = 1", "IFORCE = 1");
+        if (const GivenValue* g = first_of("FEXCM"))
+            bad_.add(g->value.pos,
+                     said(*find_deck_variable("FEXCM"), *g) +
+                         " has no effect without IFORCE = 1; allowed IFORCE = 1 "
+                         "with FEXCM, or no FEXCM");
         return;
     }
+    check_force_shape();
     need("EO", "IFORCE = 1");
     if (has("EO") && integer("EO") >= n_)
         bad_.add(value("EO").pos,
@@ -344,6 +351,33 @@ void Builder::check_forced()
                  "IPK = 1 with IFORCE = 1: the forced response takes the report form's "
                  "coefficients at RFREQ (frequency-consistent coefficients over the band are "
                  "not implemented); allowed IPK = 0 with IFORCE = 1");
+}
+
+// IFORCE = 1: the force shape of the blade model. IBLADE = 3 needs FEXCM(m)
+// for every mode and refuses FEXCH, FEXCA (a modal blade is forced mode by
+// mode); IBLADE 1, 2 refuse FEXCM.
+void Builder::check_force_shape()
+{
+    if (!iblade_) return;
+    auto refuse = [&](const GivenValue* g, const std::string& why, const std::string& instead) {
+        if (g)
+            bad_.add(g->value.pos,
+                     said(*find_deck_variable(g->name), *g) + " has no effect when IBLADE = " +
+                         std::to_string(*iblade_) + why + "; allowed " + instead);
+    };
+    const std::string own = " (its force shape is ";
+    if (*iblade_ == 3) {
+        for (const char* v : {"FEXCH", "FEXCA"})
+            refuse(
+                has(v) ? scalar_.at(v) : nullptr, own + "FEXCM(m))",
+                "FEXCM(m), m = 1..NMODE, with IBLADE = 3, or IBLADE 1, 2 with " + std::string(v));
+        need_all("FEXCM",
+                 "required for every m = 1.." + std::to_string(counts_.nmode) +
+                     " when IFORCE = 1 and IBLADE = 3");
+        return;
+    }
+    refuse(first_of("FEXCM"), own + (*iblade_ == 1 ? "FEXCA)" : "FEXCH, FEXCA)"),
+           "IBLADE = 3 with FEXCM, or no FEXCM");
 }
 
 void Builder::throw_if_any()
@@ -516,6 +550,12 @@ void Builder::assemble_studies(Case& c)
     c.eo = has("EO") ? static_cast<int>(integer("EO")) : 0;
     if (has("FEXCH")) c.fexch = value("FEXCH").z;
     if (has("FEXCA")) c.fexca = value("FEXCA").z;
+    if (c.iblade == 3 && c.iforce == 1) {
+        c.fexcm.assign(static_cast<std::size_t>(counts_.nmode), cplx(0.0, 0.0));
+        const auto it = vec_.find("FEXCM");
+        if (it != vec_.end())
+            for (const auto& e : it->second) c.fexcm[e.first - 1] = e.second->value.z;
+    }
     c.frfrom_hz = has("FRFROM") ? real("FRFROM") : 0.0;  // 0: the table's rule, from the poles
     c.frto_hz = has("FRTO") ? real("FRTO") : 0.0;
     c.nfrf = static_cast<int>(integer("NFRF"));

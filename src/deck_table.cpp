@@ -223,6 +223,8 @@ const std::vector<DeckVariable> table = {
      "IFORCE=1, IBLADE=2: translation share of the force shape"},
     {"FEXCA", Type::Complex, 0, 1, nullptr, any_finite, false, "",
      "IFORCE=1: twist share of the force shape (IBLADE=1: the twist moment)"},
+    {"FEXCM", Type::Complex, 1, none, "required if IFORCE=1 and IBLADE=3", any_finite, false, "",
+     "IFORCE=1, IBLADE=3: generalised force on blade mode m, per GMASS(1) w0^2"},
     {"FRFROM", Type::Real, 0, none, "lowest pole - 5 %", positive, false, "Hz",
      "IFORCE=1: lowest frequency of the response curves"},
     {"FRTO", Type::Real, 0, none, "highest pole + 5 %", positive, false, "Hz",
@@ -302,7 +304,7 @@ std::vector<std::string> index_names(const DeckVariable& v)
     if (n == "QMODE" || n == "AMODE") return {"j", "m"};
     if (n == "GAMMAM" || n == "DPIM") return {"k", "m"};
     if (n == "FNDM") return {"nd", "m"};
-    if (n == "FMODE" || n == "GMASS") return {"m"};
+    if (n == "FMODE" || n == "GMASS" || n == "FEXCM") return {"m"};
     for (const char* strip :
          {"SDR", "SCHORD", "SRHO", "SSOVERC", "SSTAGGR", "SMACH", "SRFREQ", "SETA"})
         if (n == strip) return {"j"};

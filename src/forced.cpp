@@ -378,6 +378,12 @@ Case tuned_case(const Case& c)
     std::fill(t.dpi.begin(), t.dpi.end(), mean(c.dpi));
     std::fill(t.gammab.begin(), t.gammab.end(), 0.0);
     std::fill(t.dpib.begin(), t.dpib.end(), mean(c.dpib));
+    std::fill(t.gammam.begin(), t.gammam.end(), 0.0);  // IBLADE = 3: per mode, mode-major
+    const std::size_t n = static_cast<std::size_t>(c.nblade);
+    for (std::size_t m = 0; n > 0 && m < c.dpim.size() / n; ++m) {
+        const std::vector<double> mode(c.dpim.begin() + m * n, c.dpim.begin() + (m + 1) * n);
+        std::fill(t.dpim.begin() + m * n, t.dpim.begin() + (m + 1) * n, mean(mode));
+    }
     return t;
 }
 

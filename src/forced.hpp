@@ -74,7 +74,7 @@ Band forced_band(const Case& c, const std::vector<cplx>& lambda);
 
 // The tuned rotor of a case: every blade the reference blade (GAMMA = 0,
 // JRAT = 1, DPI the mean of the blades'; IBLADE = 2 also GAMMAB = 0, DPIB the
-// mean).
+// mean; IBLADE = 3 GAMMAM = 0 and DPIM each mode's mean over the blades).
 Case tuned_case(const Case& c);
 
 // The tuned response to the same excitation: a block-circulant Z maps the

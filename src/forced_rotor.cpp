@@ -49,7 +49,7 @@ bool wave_block(int nblade, int nmode, int eo, const std::vector<cplx>& z, std::
 TunedPeak tuned_peak(const Case& c, const CaseResult& base)
 {
     const Case t = tuned_case(c);
-    const FlutterInput in = flutter_input(t, base.phases, base.support, 1.0);
+    const FlutterInput in = case_flutter_input(t, base, base.support, 1.0);
     const std::vector<cplx> z = assemble_z(in);
     const std::vector<cplx> fshape = force_shape(c, in.nmode);
     const std::vector<cplx> f = engine_order_force(c.nblade, c.eo, fshape);
@@ -81,8 +81,10 @@ SampleSystem::SampleSystem(const Case& c, const CaseResult& base) : c_(c)
 {
     // Z = abar (Mbar + A) with abar = D + S, D the diagonal blade compliance
     // (what a sample changes) and S the support: Z = D (Mbar + A) + S (Mbar + A)
-    // and g = D f + S f, the parts with S formed once.
-    FlutterInput unit = flutter_input(c, base.phases, {}, 1.0);
+    // and g = D f + S f, the parts with S formed once. IBLADE = 3: D the modal
+    // compliance (a sample's gamma_k on every mode of blade k, as the flutter
+    // Monte Carlo), S the family supports of IMECH = 4.
+    FlutterInput unit = case_flutter_input(c, base, {}, 1.0);
     nmode_ = unit.nmode;
     dim_ = c.nblade * nmode_;
     const std::size_t nn = static_cast<std::size_t>(dim_) * dim_;
@@ -132,7 +134,7 @@ Amplification sample_amplification(const SampleSystem& s, const Case& c,
 ForcedResult forced_response(const Case& c, const CaseResult& base)
 {
     ForcedResult fr;
-    const FlutterInput in = flutter_input(c, base.phases, base.support, 1.0);
+    const FlutterInput in = case_flutter_input(c, base, base.support, 1.0);
     const std::vector<cplx> fshape = force_shape(c, in.nmode);
     const std::vector<cplx> g =
         compliance_times(in.abar, engine_order_force(c.nblade, c.eo, fshape));

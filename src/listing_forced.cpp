@@ -56,7 +56,9 @@ std::string deck_section(const Case& c, const ForcedResult& r)
                 c.eo, ff(beta, 11, 6).c_str());
     s += shape_text(c, r.rotor.fshape);
     s += "  (I - OMEGA^2 Z) Y = ABAR F WITH THE EIGENPROBLEM'S Z (REPORT FORM), FROM ONE\n"
-         "  EIGEN-DECOMPOSITION (LEFT AND RIGHT VECTORS); AMPLITUDE |Y_K| PER UNIT FORCE / K0\n";
+         "  EIGEN-DECOMPOSITION (LEFT AND RIGHT VECTORS); AMPLITUDE |Y_K| PER UNIT FORCE / ";
+    s += c.iblade == 3 ? "(GMASS(1) W0^2),\n  |Y_K| THE 2-NORM OF BLADE K'S MODAL COORDINATES\n"
+                       : "K0\n";
     s += format("  BAND %s HZ TO %s HZ (%s); PEAKS LOCATED TO 1E-8 RELATIVE, NOT SAMPLED\n",
                 ff(r.band.lo * c.fref_hz, 12, 4).c_str(), ff(r.band.hi * c.fref_hz, 12, 4).c_str(),
                 c.frfrom_hz > 0.0 || c.frto_hz > 0.0 ? "FRFROM, FRTO" : "ALL POLES -5 % TO +5 %");
@@ -154,6 +156,12 @@ std::string forced_echo(const Case& c)
     iv("EO", c.eo);
     if (c.iblade == 2) cv("FEXCH", c.fexch);
     if (c.iblade <= 2) cv("FEXCA", c.fexca);
+    for (std::size_t m = 0; c.iblade == 3 && m < c.fexcm.size(); ++m) {
+        const DeckVariable& v = *find_deck_variable("FEXCM");
+        const std::string name = "FEXCM(" + std::to_string(m + 1) + ")";
+        s += format("  %-8s (%s,%s) %-8s %s\n", name.c_str(), fe(c.fexcm[m].real(), 13, 6).c_str(),
+                    fe(c.fexcm[m].imag(), 13, 6).c_str(), v.unit, v.meaning);
+    }
     if (c.frfrom_hz > 0.0) line("FRFROM", fe(c.frfrom_hz, 14, 6));
     if (c.frto_hz > 0.0) line("FRTO", fe(c.frto_hz, 14, 6));
     iv("NFRF", c.nfrf);

@@ -84,7 +84,7 @@ struct Studies {
     bool have_iterf = false;
     IterfResult iterf;
     std::shared_ptr<const ForcedStudy> forced;  // IFORCE = 1 (null otherwise)
-    bool have_arrangement = false;  // IARR = 1 (arrange_blades; the case is its best)
+    bool have_arrangement = false;              // IARR = 1 (arrange_blades; the case is its best)
     ArrangementResult arrangement;
 };
 Studies run_studies(const Case& c, const CaseResult& base, int nthreads);

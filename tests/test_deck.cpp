@@ -356,17 +356,18 @@ TEST(Deck, VariableTableHasDeckMdNames)
     std::vector<std::string> names;
     for (const auto& v : mistflut::deck_variables()) names.push_back(v.name);
     for (const char* n :
-         {"NBLADE", "FREF",    "IAERO",  "SOVERC", "STAGGR", "MACH",   "RFREQ",  "ETA",    "AMU",
-          "NCOLL",  "ICONV",   "ATOL",   "CMETA",  "CFA",    "CMA",    "CFQ",    "CMQ",    "GAMMA",
-          "FBLADE", "DPI",     "JRAT",   "IMECH",  "EIRING", "RRING",  "RGYR",   "RMASS",  "KSUPP",
-          "KBLADE", "FRING",   "NHARM",  "ASUP",   "IVEC",   "NMC",    "SIGMAF", "ISEED",  "SWEEP",
-          "SWFROM", "SWTO",    "NSWEEP", "ITERF",  "FND",    "IBLADE", "FBEND",  "XALPHA", "RALPHA",
-          "GAMMAB", "FBLADEB", "DPIB",   "IPK",    "NPK",    "IFORCE", "EO",     "FEXCH",  "FEXCA",
-          "FRFROM", "FRTO",    "NFRF",   "IWORST", "AFLIM",  "IARR",   "NARR",   "NSTRIP", "NMODE",  "SDR",    "SCHORD", "SRHO",
-          "SSOVERC", "SSTAGGR", "SMACH",  "SRFREQ", "SETA",   "FMODE",  "GMASS",  "QMODE",  "AMODE",
-          "GAMMAM", "DPIM",    "FNDM"})
+         {"NBLADE", "FREF",   "IAERO",   "SOVERC",  "STAGGR", "MACH",   "RFREQ",   "ETA",
+          "AMU",    "NCOLL",  "ICONV",   "ATOL",    "CMETA",  "CFA",    "CMA",     "CFQ",
+          "CMQ",    "GAMMA",  "FBLADE",  "DPI",     "JRAT",   "IMECH",  "EIRING",  "RRING",
+          "RGYR",   "RMASS",  "KSUPP",   "KBLADE",  "FRING",  "NHARM",  "ASUP",    "IVEC",
+          "NMC",    "SIGMAF", "ISEED",   "SWEEP",   "SWFROM", "SWTO",   "NSWEEP",  "ITERF",
+          "FND",    "IBLADE", "FBEND",   "XALPHA",  "RALPHA", "GAMMAB", "FBLADEB", "DPIB",
+          "IPK",    "NPK",    "IFORCE",  "EO",      "FEXCH",  "FEXCA",  "FRFROM",  "FRTO",
+          "NFRF",   "IWORST", "AFLIM",   "IARR",    "NARR",   "NSTRIP", "NMODE",   "SDR",
+          "SCHORD", "SRHO",   "SSOVERC", "SSTAGGR", "SMACH",  "SRFREQ", "SETA",    "FMODE",
+          "GMASS",  "QMODE",  "AMODE",   "GAMMAM",  "DPIM",   "FNDM",   "FEXCM"})
         EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
-    EXPECT_EQ(names.size(), 78u);
+    EXPECT_EQ(names.size(), 79u);
 }
 
 // ---- NAMELIST ASUP sizing (deck.cpp pre-scans NBLADE to declare ASUP N x N) ----

@@ -149,7 +149,8 @@ TEST(SweepSearch, BoundariesWith20PointsEqualADense2000PointScan)
     EXPECT_LT(grid_changes, static_cast<int>(roots.size()));
 
     // The listing: verdict at the deck's value with the count, and the search.
-    const std::string text = studies_listing(c, Studies{false, {}, true, sw, false, {}, nullptr, false, {}});
+    const std::string text =
+        studies_listing(c, Studies{false, {}, true, sw, false, {}, nullptr, false, {}});
     EXPECT_NE(text.find("AT THE DECK'S OWN RFREQ =  1.000000E+00 ONLY"), std::string::npos);
     EXPECT_NE(text.find("FINDS " + std::to_string(roots.size()) + " FLUTTER BOUNDARIES"),
               std::string::npos);
@@ -210,7 +211,8 @@ TEST(SweepListing, SigmafVerdictIsThatOfTheDecksBlades)
     c.sigmaf = 0.003;
     SweepResult sw;
     sw.modes_at_deck_value = 8;
-    const std::string text = studies_listing(c, Studies{false, {}, true, sw, false, {}, nullptr, false, {}});
+    const std::string text =
+        studies_listing(c, Studies{false, {}, true, sw, false, {}, nullptr, false, {}});
     EXPECT_NE(text.find("OF THE DECK'S OWN BLADES (GAMMA) ONLY"), std::string::npos) << text;
     EXPECT_EQ(text.find("AT THE DECK'S OWN SIGMAF"), std::string::npos);
     EXPECT_NE(text.find("(BELOW, MONTE CARLO MEANS) FINDS 0 FLUTTER BOUNDARIES"),
