@@ -365,9 +365,9 @@ TEST(Deck, VariableTableHasDeckMdNames)
           "IPK",    "NPK",    "IFORCE",  "EO",      "FEXCH",  "FEXCA",  "FRFROM",  "FRTO",
           "NFRF",   "IWORST", "AFLIM",   "IARR",    "NARR",   "NSTRIP", "NMODE",   "SDR",
           "SCHORD", "SRHO",   "SSOVERC", "SSTAGGR", "SMACH",  "SRFREQ", "SETA",    "FMODE",
-          "GMASS",  "QMODE",  "AMODE",   "GAMMAM",  "DPIM",   "FNDM"})
+          "GMASS",  "QMODE",  "AMODE",   "GAMMAM",  "DPIM",   "FNDM",   "FEXCM"})
         EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
-    EXPECT_EQ(names.size(), 78u);
+    EXPECT_EQ(names.size(), 79u);
 }
 
 // ---- NAMELIST ASUP sizing (deck.cpp pre-scans NBLADE to declare ASUP N x N) ----
