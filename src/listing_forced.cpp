@@ -1,32 +1,20 @@
 // FORCED RESPONSE listing sections and tables (listing_forced.hpp).
 #include "listing_forced.hpp"
 
+#include "listing_sections.hpp"
+
 #include "failure.hpp"
 #include "listing.hpp"
 #include "tables.hpp"
 
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 
 namespace mistflut {
 
+using namespace listing_detail;
+
 namespace {
-
-std::string format(const char* f, ...)
-{
-    char buffer[512];
-    va_list args;
-    va_start(args, f);
-    const int n = std::vsnprintf(buffer, sizeof buffer, f, args);
-    va_end(args);
-    return std::string(buffer, n < 0 ? 0 : std::min<int>(n, sizeof buffer - 1));
-}
-
-std::string heading(const std::string& title)
-{
-    return "\n " + title + "\n " + std::string(title.size(), '-') + "\n";
-}
 
 std::string ff(double v, int w, int d)
 {
@@ -52,55 +40,59 @@ std::string deck_section(const Case& c, const ForcedResult& r)
 {
     std::string s = heading("FORCED RESPONSE");
     const double beta = 360.0 * c.eo / c.nblade;
-    s += format("  ENGINE ORDER EO = %d, BLADE K FORCED WITH EXP(I K BETA_EO), BETA_EO = %s DEG\n",
-                c.eo, ff(beta, 11, 6).c_str());
+    s += printf_string(
+        "  ENGINE ORDER EO = %d, BLADE K FORCED WITH EXP(I K BETA_EO), BETA_EO = %s DEG\n", c.eo,
+        ff(beta, 11, 6).c_str());
     s += shape_text(c, r.rotor.fshape);
     s += "  (I - OMEGA^2 Z) Y = ABAR F WITH THE EIGENPROBLEM'S Z (REPORT FORM), FROM ONE\n"
          "  EIGEN-DECOMPOSITION (LEFT AND RIGHT VECTORS); AMPLITUDE |Y_K| PER UNIT FORCE / ";
     s += c.iblade == 3 ? "(GMASS(1) W0^2),\n  |Y_K| THE 2-NORM OF BLADE K'S MODAL COORDINATES\n"
                        : "K0\n";
-    s += format("  BAND %s HZ TO %s HZ (%s); PEAKS LOCATED TO 1E-8 RELATIVE, NOT SAMPLED\n",
-                ff(r.band.lo * c.fref_hz, 12, 4).c_str(), ff(r.band.hi * c.fref_hz, 12, 4).c_str(),
-                c.frfrom_hz > 0.0 || c.frto_hz > 0.0 ? "FRFROM, FRTO" : "ALL POLES -5 % TO +5 %");
+    s += printf_string(
+        "  BAND %s HZ TO %s HZ (%s); PEAKS LOCATED TO 1E-8 RELATIVE, NOT SAMPLED\n",
+        ff(r.band.lo * c.fref_hz, 12, 4).c_str(), ff(r.band.hi * c.fref_hz, 12, 4).c_str(),
+        c.frfrom_hz > 0.0 || c.frto_hz > 0.0 ? "FRFROM, FRTO" : "ALL POLES -5 % TO +5 %");
     s += "   BLADE   PEAK AMPLITUDE    FREQUENCY HZ   PHASE DEG   PEAK/TUNED\n";
     const double tuned = r.tuned.peak.amp;
     for (int k = 0; k < c.nblade; ++k) {
         const BladePeak& p = r.peaks[k];
-        s += format("  %6d   %s  %s  %s   %s\n", k + 1, fe(p.amp, 14, 6).c_str(),
-                    ff(p.omega * c.fref_hz, 14, 6).c_str(),
-                    ff(blade_phase_deg(r.rotor, k, p.omega), 10, 3).c_str(),
-                    ff(p.amp / tuned, 10, 6).c_str());
+        s += printf_string("  %6d   %s  %s  %s   %s\n", k + 1, fe(p.amp, 14, 6).c_str(),
+                           ff(p.omega * c.fref_hz, 14, 6).c_str(),
+                           ff(blade_phase_deg(r.rotor, k, p.omega), 10, 3).c_str(),
+                           ff(p.amp / tuned, 10, 6).c_str());
     }
-    s += format("  TUNED (EVERY BLADE THE REFERENCE BLADE, %s): PEAK %s AT %s HZ\n",
-                r.tuned.travelling_wave ? "THE EXCITED TRAVELLING WAVE" : "WHOLE ROTOR",
-                fe(tuned, 14, 6).c_str(), ff(r.tuned.peak.omega * c.fref_hz, 14, 6).c_str());
-    s += format(
+    s += printf_string("  TUNED (EVERY BLADE THE REFERENCE BLADE, %s): PEAK %s AT %s HZ\n",
+                       r.tuned.travelling_wave ? "THE EXCITED TRAVELLING WAVE" : "WHOLE ROTOR",
+                       fe(tuned, 14, 6).c_str(), ff(r.tuned.peak.omega * c.fref_hz, 14, 6).c_str());
+    s += printf_string(
         "  AMPLIFICATION FACTOR AF = LARGEST BLADE PEAK / TUNED PEAK = %s (BLADE %d AT %s HZ)\n",
         ff(r.amp.af, 10, 6).c_str(), r.amp.blade, ff(r.amp.freq_hz, 14, 6).c_str());
     const double bound = whitehead_bound(c.nblade);
-    s += format("  WHITEHEAD'S BOUND (1 + SQRT N)/2 = %s, AF / BOUND = %s\n",
-                ff(bound, 10, 6).c_str(), ff(r.amp.af / bound, 8, 4).c_str());
+    s += printf_string("  WHITEHEAD'S BOUND (1 + SQRT N)/2 = %s, AF / BOUND = %s\n",
+                       ff(bound, 10, 6).c_str(), ff(r.amp.af / bound, 8, 4).c_str());
     return s;
 }
 
 std::string monte_carlo_section(const Case& c, const ForcedMonteCarlo& m)
 {
     std::string s = heading("FORCED RESPONSE MONTE CARLO");
-    s += format(
+    s += printf_string(
         "  NMC = %d SAMPLES, SIGMAF = %s, ISEED = %lld (THE STREAMS OF THE MONTE CARLO"
         " MISTUNING)\n",
         c.nmc, ff(c.sigmaf, 10, 6).c_str(), c.iseed);
-    s += format("  AMPLIFICATION FACTOR: MEAN %s   STD DEV %s\n", ff(m.mean, 10, 6).c_str(),
-                ff(m.stddev, 10, 6).c_str());
+    s += printf_string("  AMPLIFICATION FACTOR: MEAN %s   STD DEV %s\n", ff(m.mean, 10, 6).c_str(),
+                       ff(m.stddev, 10, 6).c_str());
     for (const PercentileEstimate& p : m.percentiles)
-        s += format("    PERCENTILE %2d: %s   95 %% INTERVAL %s TO %s (ORDER STATISTICS)\n",
-                    static_cast<int>(std::lround(100 * p.q)), ff(p.value, 10, 6).c_str(),
-                    ff(p.interval.lower, 10, 6).c_str(), ff(p.interval.upper, 10, 6).c_str());
+        s += printf_string("    PERCENTILE %2d: %s   95 %% INTERVAL %s TO %s (ORDER STATISTICS)\n",
+                           static_cast<int>(std::lround(100 * p.q)), ff(p.value, 10, 6).c_str(),
+                           ff(p.interval.lower, 10, 6).c_str(),
+                           ff(p.interval.upper, 10, 6).c_str());
     const Amplification& big = m.samples[m.largest - 1];
-    s += format("    LARGEST %s (SAMPLE %d, BLADE %d AT %s HZ), AF / BOUND = %s\n",
-                ff(big.af, 10, 6).c_str(), m.largest, big.blade, ff(big.freq_hz, 14, 6).c_str(),
-                ff(big.af / whitehead_bound(c.nblade), 8, 4).c_str());
-    s += format(
+    s += printf_string("    LARGEST %s (SAMPLE %d, BLADE %d AT %s HZ), AF / BOUND = %s\n",
+                       ff(big.af, 10, 6).c_str(), m.largest, big.blade,
+                       ff(big.freq_hz, 14, 6).c_str(),
+                       ff(big.af / whitehead_bound(c.nblade), 8, 4).c_str());
+    s += printf_string(
         "  PROBABILITY OF AF > AFLIM = %s: %lld OF %d SAMPLES = %s, 95 %% WILSON SCORE"
         " INTERVAL %s TO %s\n",
         ff(c.aflim, 8, 4).c_str(), m.exceeding, c.nmc, ff(m.exceed_probability, 6, 4).c_str(),
@@ -114,17 +106,18 @@ std::string worst_section(const Case& c, const WorstCase& w)
                                               "SEEDED RANDOM 2", "MONTE CARLO WORST",
                                               "MONTE CARLO 2ND", "MONTE CARLO 3RD"};
     std::string s = heading("WORST-CASE MISTUNING (IWORST)");
-    s += format(
+    s += printf_string(
         "  MAXIMUM AF OVER |W_K/W0 - 1| <= SIGMAF = %s: COMPASS SEARCH FROM THE %s START,"
         " %d EVALUATIONS\n",
         ff(c.sigmaf, 10, 6).c_str(), start_names[w.start], w.evaluations);
     const double bound = whitehead_bound(c.nblade);
-    s += format("  AF = %s (BLADE %d AT %s HZ), AF / BOUND = %s\n", ff(w.amp.af, 10, 6).c_str(),
-                w.amp.blade, ff(w.amp.freq_hz, 14, 6).c_str(), ff(w.amp.af / bound, 8, 4).c_str());
+    s += printf_string("  AF = %s (BLADE %d AT %s HZ), AF / BOUND = %s\n",
+                       ff(w.amp.af, 10, 6).c_str(), w.amp.blade, ff(w.amp.freq_hz, 14, 6).c_str(),
+                       ff(w.amp.af / bound, 8, 4).c_str());
     s += "  PATTERN W_K/W0 - 1:\n";
     for (int k = 0; k < c.nblade; ++k)
-        s += format("%s%4d %s", k % 6 == 0 ? "  " : "   ", k + 1,
-                    ff(w.deviation[k], 10, 6).c_str()) +
+        s += printf_string("%s%4d %s", k % 6 == 0 ? "  " : "   ", k + 1,
+                           ff(w.deviation[k], 10, 6).c_str()) +
             (k % 6 == 5 || k + 1 == c.nblade ? "\n" : "");
     return s;
 }
@@ -146,9 +139,9 @@ std::string forced_echo(const Case& c)
     std::string s;
     auto line = [&](const char* name, const std::string& value) {
         const DeckVariable& v = *find_deck_variable(name);
-        s += format("  %-8s %s %-8s %s\n", name, value.c_str(), v.unit, v.meaning);
+        s += printf_string("  %-8s %s %-8s %s\n", name, value.c_str(), v.unit, v.meaning);
     };
-    auto iv = [&](const char* name, long long v) { line(name, format("%14lld", v)); };
+    auto iv = [&](const char* name, long long v) { line(name, printf_string("%14lld", v)); };
     auto cv = [&](const char* name, cplx z) {
         line(name, "(" + fe(z.real(), 13, 6) + "," + fe(z.imag(), 13, 6) + ")");
     };
@@ -159,8 +152,9 @@ std::string forced_echo(const Case& c)
     for (std::size_t m = 0; c.iblade == 3 && m < c.fexcm.size(); ++m) {
         const DeckVariable& v = *find_deck_variable("FEXCM");
         const std::string name = "FEXCM(" + std::to_string(m + 1) + ")";
-        s += format("  %-8s (%s,%s) %-8s %s\n", name.c_str(), fe(c.fexcm[m].real(), 13, 6).c_str(),
-                    fe(c.fexcm[m].imag(), 13, 6).c_str(), v.unit, v.meaning);
+        s += printf_string("  %-8s (%s,%s) %-8s %s\n", name.c_str(),
+                           fe(c.fexcm[m].real(), 13, 6).c_str(),
+                           fe(c.fexcm[m].imag(), 13, 6).c_str(), v.unit, v.meaning);
     }
     if (c.frfrom_hz > 0.0) line("FRFROM", fe(c.frfrom_hz, 14, 6));
     if (c.frto_hz > 0.0) line("FRTO", fe(c.frto_hz, 14, 6));
