@@ -6,6 +6,8 @@
 #include "analysis.hpp"
 #include "listing.hpp"
 #include "studies.hpp"
+
+#include "boundary_bisection.hpp"
 #include "tables.hpp"
 
 #include <gtest/gtest.h>
@@ -186,25 +188,7 @@ TEST(Sweep, BoundaryEqualsOwnBisection)
         s.amu = amu;
         return least_stable(analyse_case(s)).min_damping;
     };
-    // The bracketing pair of neighbouring sweep nodes.
-    double a = 0.0, b = 0.0;
-    for (std::size_t i = 0; i + 1 < sw.points.size(); ++i)
-        if ((sw.points[i].least.min_damping < 0) != (sw.points[i + 1].least.min_damping < 0)) {
-            a = sw.points[i].value;
-            b = sw.points[i + 1].value;
-        }
-    ASSERT_LT(a, b);
-    double fa = g(a);
-    for (int it = 0; it < 60; ++it) {
-        const double m = 0.5 * (a + b), fm = g(m);
-        if ((fm < 0) == (fa < 0)) {
-            a = m;
-            fa = fm;
-        } else {
-            b = m;
-        }
-    }
-    EXPECT_NEAR(sw.boundaries[0].value, 0.5 * (a + b), 1e-6);
+    EXPECT_NEAR(sw.boundaries[0].value, mistflut_test::bisected_boundary(sw, g), 1e-6);
 }
 
 // Expected: for a tuned row without damping the least damping is
