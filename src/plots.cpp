@@ -206,9 +206,14 @@ do for [ext in "png svg"] {
 }
 )GP";
 
-// Figs. 4, 7, 14, 18: the least stable mode y_k against blade number.
+// Figs. 4, 7, 14, 18: the least stable mode y_k against blade number. Rows
+// f*N+1..(f+1)*N of the eigenvector are family f+1 (tables.cpp): IBLADE = 2's
+// h and alpha, IBLADE = 3's modes 1..NMODE; each family is one curve.
 const char* const mode_shape = R"GP(
 md = '%{PRE}modes.csv'
+by_mode = %{BY_MODE}
+fam(row) = int(row / nblade) + 1
+family(m) = ndof < 2 ? "" : by_mode ? sprintf("mode %d", m) : (m == 1 ? "h" : "alpha")
 eig = '%{PRE}eigenvalues.csv'
 stats md using (column("index") == 1 ? column("amp") : NaN) nooutput prefix "AM"
 stats md using (column("index") == 1 ? column("phase_deg") : NaN) nooutput prefix "PH"
@@ -225,6 +230,15 @@ if (check) {
     print sprintf("sum_amp %.17g", AM_sum)
     print sprintf("sum_phase %.17g", PH_sum)
     print sprintf("sum_blade %.17g", BL_sum)
+    do for [m = 1:ndof] {
+        stats md using (column("index") == 1 && fam($0) == m ? column("amp") : NaN) \
+            nooutput prefix "FA"
+        print sprintf("family_%d_records %d", m, FA_records)
+        print sprintf("family_%d_sum_amp %.17g", m, FA_sum)
+    }
+    unset print
+    set print out.".labels"
+    do for [m = 1:ndof] { print family(m) }
     unset print
 }
 page = case_title.sprintf("\nLeast stable mode, p = %.4f %s %.4fi, f = %.1f Hz", \
@@ -240,19 +254,16 @@ do for [ext in "png svg"] {
     set yrange [0:1.1]
     set ytics 0, 0.2, 1
     set ylabel "amplitude |y_k|   (largest 1)"
-    # IBLADE = 2: rows 1..N are the translation h, rows N+1..2N the twist.
     if (ndof > 1) { set key top right } else { unset key }
-    plot md using (column("index") == 1 && $0 < nblade ? column("blade") : NaN):"amp" \
-         with linespoints pt 7 ps 1.1 lw 1.5 lc rgb "#1f4e9c" title (ndof > 1 ? "h" : ""), \
-         md using (column("index") == 1 && $0 >= nblade ? column("blade") : NaN):"amp" \
-         with linespoints pt 6 ps 1.1 lw 1.5 dt 2 lc rgb "#1f4e9c" title (ndof > 1 ? "alpha" : "")
+    plot for [m = 1:ndof] md \
+         using (column("index") == 1 && fam($0) == m ? column("blade") : NaN):"amp" \
+         with linespoints pt (m == 1 ? 7 : 6) ps 1.1 lw 1.5 dt m lc rgb "#1f4e9c" title family(m)
     set yrange [-180:180]
     set ytics -180, 90, 180
     set ylabel "phase of y_k (deg)"
-    plot md using (column("index") == 1 && $0 < nblade ? column("blade") : NaN):"phase_deg" \
-         with linespoints pt 7 ps 1.1 lw 1.5 lc rgb "#c00000" title (ndof > 1 ? "h" : ""), \
-         md using (column("index") == 1 && $0 >= nblade ? column("blade") : NaN):"phase_deg" \
-         with linespoints pt 6 ps 1.1 lw 1.5 dt 2 lc rgb "#c00000" title (ndof > 1 ? "alpha" : "")
+    plot for [m = 1:ndof] md \
+         using (column("index") == 1 && fam($0) == m ? column("blade") : NaN):"phase_deg" \
+         with linespoints pt (m == 1 ? 7 : 6) ps 1.1 lw 1.5 dt m lc rgb "#c00000" title family(m)
     unset key
     unset multiplot
     unset output
@@ -391,6 +402,7 @@ std::map<std::string, std::string> case_values(const Case& c)
     v["TITLE"] = gnuplot_quote("Case " + std::to_string(c.number) + ": " + c.title);
     v["NBLADE"] = std::to_string(c.nblade);
     v["NDOF"] = std::to_string(c.iblade == 3 ? c.nmode : c.iblade == 2 ? 2 : 1);  // per blade
+    v["BY_MODE"] = c.iblade == 3 ? "1" : "0";  // families named by mode number
     return v;
 }
 

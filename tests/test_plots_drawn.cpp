@@ -223,3 +223,51 @@ TEST_F(DrawnPictures, RingFrequencies)
     expect_sum(got, "sum_freq", f, f);
     EXPECT_EQ(got.at("fring"), c.fring_hz);
 }
+
+// IBLADE = 3 with three modes: every family (rows f*N+1..(f+1)*N of the least
+// stable eigenvector, tables.cpp) is one curve, named by its mode number.
+// Expected: each family's N amplitudes summed here from the CaseResult the
+// table came from; tolerance expect_sum's (the table's %.10g). Labels: exactly
+// "mode 1".."mode 3" (the h/alpha names belong to IBLADE = 2 only).
+TEST(DrawnStripPictures, ModeShapeDrawsEveryModeFamily)
+{
+    const std::string gp = gnuplot_path();
+    if (gp.empty()) GTEST_SKIP() << "gnuplot is not on PATH; the pictures cannot be drawn";
+    const int n = 6, nmode = 3;
+    std::string deck =
+        "STRIPS\n&CASE NBLADE = 6, FREF = 1000., IBLADE = 3, NSTRIP = 2, "
+        "NMODE = 3, IVEC = 1, FMODE = 400., 700., 1000., "
+        "GMASS = 0.2, 0.1, 0.01, GAMMAM(2,1) = 0.02,\n";
+    for (int j = 1; j <= 2; ++j) {
+        const std::string J = std::to_string(j);
+        deck += " SDR(" + J + ") = 0.5, SCHORD(" + J + ") = 1., SRHO(" + J + ") = 0.3, SSOVERC(" +
+            J + ") = 0.8134, SSTAGGR(" + J + ") = 29.75, SMACH(" + J + ") = 0.795, SRFREQ(" + J +
+            ") = 1.79, SETA(" + J + ") = 0.44,\n QMODE(" + J + ",1) = " + std::to_string(0.25 * j) +
+            ", QMODE(" + J + ",3) = 0.1, AMODE(" + J + ",2) = " + std::to_string(0.5 * j) +
+            ", AMODE(" + J + ",3) = 0.2,\n";
+    }
+    deck += " /\n";
+    const std::vector<Case> cases = read_deck(deck, "strips.nml", 1);
+    ASSERT_EQ(cases.size(), 1u);
+    const Case& c = cases[0];
+    const CaseResult r = analyse_case(c);
+    const std::string dir = fresh_dir("drawn_strip_mode_shape");
+    write_case(c, r, dir);
+    std::string why;
+    ASSERT_EQ(run_gnuplot(gp, dir, "case01_mode_shape.gp", true, &why), 0) << why;
+    const FlutterMode& m = r.eigen.modes[0];
+    ASSERT_EQ(m.shape.size(), static_cast<std::size_t>(n * nmode));
+    const auto got = read_check(dir + "/case01_mode_shape.check");
+    EXPECT_EQ(got.at("records"), n * nmode);
+    std::string labels;
+    for (int f = 1; f <= nmode; ++f) {
+        double amp = 0;
+        for (int k = 0; k < n; ++k) amp += std::abs(m.shape[(f - 1) * n + k]);
+        const std::string fam = "family_" + std::to_string(f);
+        EXPECT_EQ(got.at(fam + "_records"), n) << fam;
+        expect_sum(got, fam + "_sum_amp", amp, amp);
+        EXPECT_GT(amp, 0.0) << fam;  // the families are coupled: none is drawn empty
+        labels += "mode " + std::to_string(f) + "\n";
+    }
+    EXPECT_EQ(slurp(dir + "/case01_mode_shape.labels"), labels);
+}
