@@ -72,6 +72,7 @@ struct Case {
     std::vector<double> gammam, dpim;  // mode-major [m * N + k] (0-based)
     std::vector<double> fndm;          // IMECH=4: [m * (N/2 + 1) + nd] [Hz]
     double amu_reference = 0.0;        // the deck's reference-strip AMU (sweep handle base)
+    std::vector<cplx> scfa, scma, scfq, scmq;  // IAERO=3: [j * N + r - 1] (j 0-based)
 
     // Aerodynamics
     int iaero = 1;            // 0 none, 1 Smith, 2 CMETA, 3 CFA..CMQ

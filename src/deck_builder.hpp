@@ -81,6 +81,8 @@ private:
     void check_force_shape();
     // IBLADE = 3 (deck_check_strips.cpp).
     void check_strip_model();
+    void check_strip_coefficients();
+    std::vector<cplx> per_strip_phase(const std::string& name) const;
     void assemble_strips(Case& c);
     std::vector<double> per_index(const std::string& name, int count) const;
     std::vector<double> per_pair(const std::string& name, int first_lo, int count1,

@@ -54,7 +54,7 @@ private:
     std::vector<cards::FieldValue> read(const char* format, const std::string& what);
     void take(const std::string& name, const cards::FieldValue& f, int k = 0, int l = 0);
     void take_complex(const std::string& name, const cards::FieldValue& re,
-                      const cards::FieldValue& im, int r);
+                      const cards::FieldValue& im, int r, int l = 0);
     void read_control();
     void read_fixed_cards();
     void read_bending_card();
@@ -63,6 +63,7 @@ private:
     void read_arrangement_card();
     void read_blade_cards();
     void read_coefficient_cards();
+    void read_strip_coefficient_cards();
     void read_asup_cards();
     void read_fnd_cards();
     void read_strip_cards();
@@ -124,12 +125,13 @@ void CardReader::take(const std::string& name, const cards::FieldValue& f, int k
 }
 
 void CardReader::take_complex(const std::string& name, const cards::FieldValue& re,
-                              const cards::FieldValue& im, int r)
+                              const cards::FieldValue& im, int r, int l)
 {
     if (re.blank && im.blank) return;
     GivenValue g;
     g.name = name;
     g.k = r;
+    g.l = l;
     g.value.type = Type::Complex;
     g.value.z = cplx(re.r, im.r);
     g.value.pos = re.blank ? im.pos : re.pos;
@@ -274,6 +276,7 @@ void CardReader::read_blade_cards()
 // R, CFA(R), CMA(R), then N x: R, CFQ(R), CMQ(R).
 void CardReader::read_coefficient_cards()
 {
+    if (iblade_ == 3) return read_strip_coefficient_cards();
     const int blocks = iaero_ == 2 ? 1 : iaero_ == 3 ? 2 : 0;
     const std::string of = " of " + std::to_string(n_);
     for (int b = 0; b < blocks; ++b) {
@@ -301,6 +304,36 @@ void CardReader::read_coefficient_cards()
             }
         }
     }
+}
+
+// IBLADE = 3 with IAERO = 3, per strip j = 1..NSTRIP: N x (2I5, 4F15.0) J,
+// R, SCFA(J,R), SCMA(J,R), then N x: J, R, SCFQ(J,R), SCMQ(J,R); J is the
+// strip's, each R once per block.
+void CardReader::read_strip_coefficient_cards()
+{
+    if (iaero_ != 3) return;
+    const std::string of = " of " + std::to_string(n_);
+    for (int j = 1; j <= nstrip_; ++j)
+        for (int b = 0; b < 2; ++b) {
+            const std::string kind = b == 0 ? "SCFA/SCMA" : "SCFQ/SCMQ";
+            std::map<long long, int> phase_line;
+            for (int c = 0; c < n_; ++c) {
+                const auto co = read("(2I5,4F15.0)", "strip " + std::to_string(j) + " " + kind +
+                                                         " card " + std::to_string(c + 1) + of);
+                const long long jj = card_integer(co[0], "J", j, j, " (this strip's cards)", false);
+                const long long r = card_integer(co[1], "R", 1, n_, " (NBLADE)", false);
+                if (phase_line.count(r))
+                    throw nml::Error(co[1].pos, "R = " + std::to_string(r) + " repeats the " +
+                                                    kind + " card of line " +
+                                                    std::to_string(phase_line[r]) +
+                                                    "; allowed one card per phase r = 1.." +
+                                                    std::to_string(n_));
+                phase_line[r] = static_cast<int>(next_);
+                const int k = static_cast<int>(jj), l = static_cast<int>(r);
+                take_complex(b == 0 ? "SCFA" : "SCFQ", co[2], co[3], k, l);
+                take_complex(b == 0 ? "SCMA" : "SCMQ", co[4], co[5], k, l);
+            }
+        }
 }
 
 // ASUP cards (2I5, 6F10.0): K, L, ASUP(K,L), ASUP(K,L+1), ... ASUP(K,L+5).

@@ -502,7 +502,7 @@ Case Builder::assemble()
     c.iconv = static_cast<int>(integer("ICONV"));
     c.atol = real("ATOL");
     if (c.iaero == 2) c.cmeta = per_phase("CMETA");
-    if (c.iaero == 3) {
+    if (c.iaero == 3 && c.iblade != 3) {  // IBLADE = 3: SCFA .. SCMQ (assemble_strips)
         c.cfa = per_phase("CFA");
         c.cma = per_phase("CMA");
         c.cfq = per_phase("CFQ");

@@ -14,12 +14,18 @@ namespace {
 // The strip model's own variables, and the strip table needed with IAERO = 1.
 const char* const strip_own[] = {"NSTRIP",  "NMODE", "SDR",    "SCHORD", "SRHO",  "SSOVERC",
                                  "SSTAGGR", "SMACH", "SRFREQ", "SETA",   "FMODE", "GMASS",
-                                 "QMODE",   "AMODE", "GAMMAM", "DPIM",   "FNDM"};
+                                 "QMODE",   "AMODE", "GAMMAM", "DPIM",   "FNDM",
+                                 "SCFA",    "SCMA",  "SCFQ",   "SCMQ"};
 const char* const strip_table[] = {"SDR", "SCHORD", "SRHO", "SSOVERC", "SSTAGGR", "SRFREQ", "SETA"};
+// The strip table the loads need with supplied coefficients (IAERO = 3): the
+// scale, eta and lam, not the cascade Smith's routine would take.
+const char* const strip_scale[] = {"SDR", "SCHORD", "SRHO", "SRFREQ", "SETA"};
+const char* const strip_supplied[] = {"SCFA", "SCMA", "SCFQ", "SCMQ"};
 // What IBLADE = 3 takes from its strips and modes instead.
 const char* const not_with_strips[] = {"SOVERC", "STAGGR", "MACH",   "RFREQ",   "ETA",  "AMU",
                                        "FND",    "GAMMA",  "FBLADE", "DPI",     "JRAT", "FBEND",
-                                       "XALPHA", "RALPHA", "GAMMAB", "FBLADEB", "DPIB"};
+                                       "XALPHA", "RALPHA", "GAMMAB", "FBLADEB", "DPIB",
+                                       "CFA",    "CMA",    "CFQ",    "CMQ"};
 
 }  // namespace
 
@@ -59,16 +65,22 @@ void Builder::check_strip_model()
                          "allowed the strip variables SSOVERC .. SETA, FMODE, GMASS, GAMMAM, "
                          "DPIM, FNDM, or IBLADE 1, 2 with " +
                          v);
-    if (iaero_ && *iaero_ != 0 && *iaero_ != 1)
+    if (iaero_ && *iaero_ == 2)
         bad_.add(has("IAERO") ? value("IAERO").pos : in_.missing_at,
-                 "IAERO = " + std::to_string(*iaero_) +
-                     " with IBLADE = 3: supplied coefficients per strip are not available; "
-                     "allowed IAERO = 0 or 1 with IBLADE = 3");
+                 "IAERO = 2 with IBLADE = 3: a strip's load needs all four LE coefficients, "
+                     "C_M(eta) alone gives no lift; allowed IAERO = 0, 1 or 3 (SCFA .. SCMQ) "
+                     "with IBLADE = 3");
+    check_strip_coefficients();
     if (imech_ && *imech_ != 0 && *imech_ != 4)
         bad_.add(has("IMECH") ? value("IMECH").pos : in_.missing_at,
                  "IMECH = " + std::to_string(*imech_) +
                      " with IBLADE = 3: a ring or ASUP acts on one twist, a modal blade has "
                      "NMODE families; allowed IMECH = 0 or 4 (FNDM) with IBLADE = 3");
+    if (iaero_ && *iaero_ == 3)
+        for (const char* v : strip_scale)
+            need_all(v,
+                     "required for every j = 1.." + std::to_string(counts_.nstrip) +
+                         " when IBLADE = 3 and IAERO = 3");
     if (iaero_ && *iaero_ == 1)
         for (const char* v : strip_table)
             need_all(v,
@@ -101,6 +113,50 @@ void Builder::check_strip_model()
                                         "SMACH(NSTRIP), which is 0")) +
                      "; allowed RFREQ, SOVERC, MACH (SMACH(NSTRIP) > 0), STAGGR, AMU, FREF, "
                      "SIGMAF");
+}
+
+// IBLADE = 3: SCFA .. SCMQ(j,r) for every strip and phase with IAERO = 3,
+// none otherwise.
+void Builder::check_strip_coefficients()
+{
+    const bool supplied = iaero_ && *iaero_ == 3;
+    for (const char* v : strip_supplied) {
+        const auto it = mat_.find(v);
+        if (!supplied) {
+            if (it != mat_.end() && !it->second.empty()) {
+                const GivenValue& g = *it->second.begin()->second;
+                bad_.add(g.value.pos, said(*find_deck_variable(v), g) +
+                                          " has no effect unless IAERO = 3; allowed IAERO = 3 "
+                                          "with " +
+                                          v + ", or no " + v);
+            }
+            continue;
+        }
+        if (given_bad_.count(v)) continue;
+        for (int r = 1; r <= n_; ++r)
+            for (int j = 1; j <= counts_.nstrip; ++j)
+                if (it == mat_.end() || !it->second.count({j, r})) {
+                    bad_.add(in_.missing_at,
+                             std::string(v) + "(" + std::to_string(j) + "," + std::to_string(r) +
+                                 ") is missing (required for every j = 1.." +
+                                 std::to_string(counts_.nstrip) + ", r = 1.." +
+                                 std::to_string(n_) +
+                                 " when IBLADE = 3 and IAERO = 3); allowed finite complex");
+                    r = n_ + 1;
+                    break;
+                }
+    }
+}
+
+std::vector<cplx> Builder::per_strip_phase(const std::string& name) const
+{
+    std::vector<cplx> v(static_cast<std::size_t>(counts_.nstrip) * n_);
+    const auto it = mat_.find(name);
+    if (it != mat_.end())
+        for (const auto& e : it->second)
+            v[static_cast<std::size_t>(e.first.first - 1) * n_ + (e.first.second - 1)] =
+                e.second->value.z;
+    return v;
 }
 
 std::vector<double> Builder::per_index(const std::string& name, int count) const
@@ -149,6 +205,12 @@ void Builder::assemble_strips(Case& c)
     c.gammam = per_pair("GAMMAM", 1, n_, nm);
     c.dpim = per_pair("DPIM", 1, n_, nm);
     if (c.imech == 4) c.fndm = per_pair("FNDM", 0, n_ / 2 + 1, nm);
+    if (c.iaero == 3) {
+        c.scfa = per_strip_phase("SCFA");
+        c.scma = per_strip_phase("SCMA");
+        c.scfq = per_strip_phase("SCFQ");
+        c.scmq = per_strip_phase("SCMQ");
+    }
     const int tip = ns - 1;
     c.amu_reference = pi * c.srho[tip] * std::pow(c.schord[tip], 4) / c.gmass[0];
     auto handle = [&](const char* name, double tip_value) {

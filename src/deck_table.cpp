@@ -33,6 +33,8 @@ constexpr Range rfreq_range{0, 20, false, true};
 const char* const required_aero1 = "required if IAERO=1";
 const char* const required_ring = "required if IMECH in 1,2";
 const char* const strip_rule = "IBLADE=3 with IAERO=1";
+const char* const strip_scale_rule = "IBLADE=3 with IAERO in 1,3";
+const char* const strip_supplied = "IBLADE=3 with IAERO=3";
 
 const std::vector<DeckVariable> table = {
     {"NBLADE", Type::Integer, 0, none, "required", closed(2, max_blades), false, "",
@@ -72,9 +74,9 @@ const std::vector<DeckVariable> table = {
      "IBLADE=3: aerodynamic strips, root (j = 1) to tip (j = NSTRIP, the reference strip)"},
     {"NMODE", Type::Integer, 0, none, "required if IBLADE=3", closed(1, max_modes), false, "",
      "IBLADE=3: tuned blade modes"},
-    {"SDR", Type::Real, 1, none, strip_rule, positive, false, "m", "strip width dr_j"},
-    {"SCHORD", Type::Real, 1, none, strip_rule, positive, false, "m", "strip chord c_j"},
-    {"SRHO", Type::Real, 1, none, strip_rule, positive, false, "kg/m^3", "strip air density"},
+    {"SDR", Type::Real, 1, none, strip_scale_rule, positive, false, "m", "strip width dr_j"},
+    {"SCHORD", Type::Real, 1, none, strip_scale_rule, positive, false, "m", "strip chord c_j"},
+    {"SRHO", Type::Real, 1, none, strip_scale_rule, positive, false, "kg/m^3", "strip air density"},
     {"SSOVERC", Type::Real, 1, none, strip_rule, soverc_range, false, "", "strip gap/chord s/c"},
     {"SSTAGGR",
      Type::Real,
@@ -94,9 +96,9 @@ const std::vector<DeckVariable> table = {
      false,
      "",
      "strip relative Mach number"},
-    {"SRFREQ", Type::Real, 1, none, strip_rule, rfreq_range, false, "",
+    {"SRFREQ", Type::Real, 1, none, strip_scale_rule, rfreq_range, false, "",
      "strip reduced frequency w0 c_j/U_j at FREF"},
-    {"SETA", Type::Real, 1, none, strip_rule, closed(0, 1), false, "",
+    {"SETA", Type::Real, 1, none, strip_scale_rule, closed(0, 1), false, "",
      "strip elastic axis, fraction of chord from the LE"},
     {"FMODE", Type::Real, 1, none, "required if IBLADE=3", positive, false, "Hz",
      "tuned blade mode frequency f_m"},
@@ -152,6 +154,14 @@ const std::vector<DeckVariable> table = {
      "supplied LE lift coefficient of plunge at beta_r"},
     {"CMQ", Type::Complex, 1, none, "required if IAERO=3", any_finite, false, "",
      "supplied LE moment coefficient of plunge at beta_r"},
+    {"SCFA", Type::Complex, 2, none, strip_supplied, any_finite, false, "",
+     "strip j's supplied LE lift coefficient of pitch at beta_r"},
+    {"SCMA", Type::Complex, 2, none, strip_supplied, any_finite, false, "",
+     "strip j's supplied LE moment coefficient of pitch at beta_r"},
+    {"SCFQ", Type::Complex, 2, none, strip_supplied, any_finite, false, "",
+     "strip j's supplied LE lift coefficient of plunge at beta_r"},
+    {"SCMQ", Type::Complex, 2, none, strip_supplied, any_finite, false, "",
+     "strip j's supplied LE moment coefficient of plunge at beta_r"},
     {"GAMMA", Type::Real, 1, 0, nullptr, above(-1), false, "",
      "blade frequency departure (w_k/w0)^2 - 1, k = 1..N"},
     {"FBLADE", Type::Real, 1, none, "-", positive, false, "Hz",
@@ -304,6 +314,7 @@ std::vector<std::string> index_names(const DeckVariable& v)
     if (n == "QMODE" || n == "AMODE") return {"j", "m"};
     if (n == "GAMMAM" || n == "DPIM") return {"k", "m"};
     if (n == "FNDM") return {"nd", "m"};
+    if (n == "SCFA" || n == "SCMA" || n == "SCFQ" || n == "SCMQ") return {"j", "r"};
     if (n == "FMODE" || n == "GMASS" || n == "FEXCM") return {"m"};
     for (const char* strip :
          {"SDR", "SCHORD", "SRHO", "SSOVERC", "SSTAGGR", "SMACH", "SRFREQ", "SETA"})

@@ -114,9 +114,14 @@ std::vector<std::vector<PhaseResult>> strip_aerodynamics(
         PhaseResult& ph = out[j][r - 1];
         ph.r = r;
         ph.beta = 2.0 * pi * r / n;
-        ph.smith = smith_coefficients(cascades[j], ph.beta, options);
+        if (c.iaero == 3) {
+            const std::size_t at = static_cast<std::size_t>(j) * n + (r - 1);
+            ph.smith.c = LeCoefficients{c.scfa[at], c.scma[at], c.scfq[at], c.scmq[at]};
+        } else {
+            ph.smith = smith_coefficients(cascades[j], ph.beta, options);
+            ph.subresonant = subresonant(cascades[j], ph.beta);
+        }
         ph.have_le = true;
-        ph.subresonant = subresonant(cascades[j], ph.beta);
         ph.cm = moment_about_axis(ph.smith.c, c.seta[j], cascades[j].reduced_frequency);
         ph.flutter_axes = incipient_flutter_axes(ph.smith.c, cascades[j].reduced_frequency);
     });
@@ -205,9 +210,9 @@ CaseResult analyse_strip_case(const Case& c, const CaseResult* reuse, int nthrea
                                         reuse ? &reuse->strips : nullptr);
         for (int j = 0; j < c.nstrip; ++j) out.strip_cascades.push_back(strip_cascade(c, j));
         out.phases = out.strips.back();
-        out.have_resonance = true;
-        out.resonance = acoustic_resonance(out.strip_cascades.back());
-        for (PhaseResult& ph : out.phases)
+        out.have_resonance = c.iaero == 1;  // supplied coefficients (3): no cascade
+        if (c.iaero == 1) out.resonance = acoustic_resonance(out.strip_cascades.back());
+        for (PhaseResult& ph : out.have_resonance ? out.phases : std::vector<PhaseResult>{})
             for (double b : {out.resonance.beta_plus, out.resonance.beta_minus})
                 if (std::fabs(std::remainder(ph.beta - b, 2.0 * pi)) <= 1.0 * deg)
                     ph.near_resonance = true;

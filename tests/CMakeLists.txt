@@ -107,6 +107,7 @@ mf_test(test_typical_section mf_ref_typsec)
 mf_test(test_blade_models mf_run mf_ref_typsec)
 mf_test(test_pk mf_run mf_ref_typsec)
 mf_test(test_strips mf_run)
+mf_test(test_strips_supplied mf_run)
 mf_test(test_forced_strips mf_run)
 
 # No reference to a missing document (label docs): every .md path
