@@ -68,10 +68,10 @@ struct Case {
     std::vector<double> sdr, schord, srho;                      // size NSTRIP [m, m, kg/m^3]
     std::vector<double> ssoverc, sstaggr, smach, srfreq, seta;  // size NSTRIP
     std::vector<double> fmode, gmass;                           // size NMODE [Hz, kg m^2]
-    std::vector<double> qmode, amode;  // [j * NMODE + m] (0-based) [m, rad]
-    std::vector<double> gammam, dpim;  // mode-major [m * N + k] (0-based)
-    std::vector<double> fndm;          // IMECH=4: [m * (N/2 + 1) + nd] [Hz]
-    double amu_reference = 0.0;        // the deck's reference-strip AMU (sweep handle base)
+    std::vector<double> qmode, amode;          // [j * NMODE + m] (0-based) [m, rad]
+    std::vector<double> gammam, dpim;          // mode-major [m * N + k] (0-based)
+    std::vector<double> fndm;                  // IMECH=4: [m * (N/2 + 1) + nd] [Hz]
+    double amu_reference = 0.0;                // the deck's reference-strip AMU (sweep handle base)
     std::vector<cplx> scfa, scma, scfq, scmq;  // IAERO=3: [j * N + r - 1] (j 0-based)
 
     // Aerodynamics

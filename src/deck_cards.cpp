@@ -318,16 +318,17 @@ void CardReader::read_strip_coefficient_cards()
             const std::string kind = b == 0 ? "SCFA/SCMA" : "SCFQ/SCMQ";
             std::map<long long, int> phase_line;
             for (int c = 0; c < n_; ++c) {
-                const auto co = read("(2I5,4F15.0)", "strip " + std::to_string(j) + " " + kind +
-                                                         " card " + std::to_string(c + 1) + of);
+                const auto co = read("(2I5,4F15.0)",
+                                     "strip " + std::to_string(j) + " " + kind + " card " +
+                                         std::to_string(c + 1) + of);
                 const long long jj = card_integer(co[0], "J", j, j, " (this strip's cards)", false);
                 const long long r = card_integer(co[1], "R", 1, n_, " (NBLADE)", false);
                 if (phase_line.count(r))
-                    throw nml::Error(co[1].pos, "R = " + std::to_string(r) + " repeats the " +
-                                                    kind + " card of line " +
-                                                    std::to_string(phase_line[r]) +
-                                                    "; allowed one card per phase r = 1.." +
-                                                    std::to_string(n_));
+                    throw nml::Error(co[1].pos,
+                                     "R = " + std::to_string(r) + " repeats the " + kind +
+                                         " card of line " + std::to_string(phase_line[r]) +
+                                         "; allowed one card per phase r = 1.." +
+                                         std::to_string(n_));
                 phase_line[r] = static_cast<int>(next_);
                 const int k = static_cast<int>(jj), l = static_cast<int>(r);
                 take_complex(b == 0 ? "SCFA" : "SCFQ", co[2], co[3], k, l);

@@ -14,8 +14,8 @@ namespace {
 // The strip model's own variables, and the strip table needed with IAERO = 1.
 const char* const strip_own[] = {"NSTRIP",  "NMODE", "SDR",    "SCHORD", "SRHO",  "SSOVERC",
                                  "SSTAGGR", "SMACH", "SRFREQ", "SETA",   "FMODE", "GMASS",
-                                 "QMODE",   "AMODE", "GAMMAM", "DPIM",   "FNDM",
-                                 "SCFA",    "SCMA",  "SCFQ",   "SCMQ"};
+                                 "QMODE",   "AMODE", "GAMMAM", "DPIM",   "FNDM",  "SCFA",
+                                 "SCMA",    "SCFQ",  "SCMQ"};
 const char* const strip_table[] = {"SDR", "SCHORD", "SRHO", "SSOVERC", "SSTAGGR", "SRFREQ", "SETA"};
 // The strip table the loads need with supplied coefficients (IAERO = 3): the
 // scale, eta and lam, not the cascade Smith's routine would take.
@@ -24,8 +24,8 @@ const char* const strip_supplied[] = {"SCFA", "SCMA", "SCFQ", "SCMQ"};
 // What IBLADE = 3 takes from its strips and modes instead.
 const char* const not_with_strips[] = {"SOVERC", "STAGGR", "MACH",   "RFREQ",   "ETA",  "AMU",
                                        "FND",    "GAMMA",  "FBLADE", "DPI",     "JRAT", "FBEND",
-                                       "XALPHA", "RALPHA", "GAMMAB", "FBLADEB", "DPIB",
-                                       "CFA",    "CMA",    "CFQ",    "CMQ"};
+                                       "XALPHA", "RALPHA", "GAMMAB", "FBLADEB", "DPIB", "CFA",
+                                       "CMA",    "CFQ",    "CMQ"};
 
 }  // namespace
 
@@ -68,8 +68,8 @@ void Builder::check_strip_model()
     if (iaero_ && *iaero_ == 2)
         bad_.add(has("IAERO") ? value("IAERO").pos : in_.missing_at,
                  "IAERO = 2 with IBLADE = 3: a strip's load needs all four LE coefficients, "
-                     "C_M(eta) alone gives no lift; allowed IAERO = 0, 1 or 3 (SCFA .. SCMQ) "
-                     "with IBLADE = 3");
+                 "C_M(eta) alone gives no lift; allowed IAERO = 0, 1 or 3 (SCFA .. SCMQ) "
+                 "with IBLADE = 3");
     check_strip_coefficients();
     if (imech_ && *imech_ != 0 && *imech_ != 4)
         bad_.add(has("IMECH") ? value("IMECH").pos : in_.missing_at,
@@ -125,10 +125,11 @@ void Builder::check_strip_coefficients()
         if (!supplied) {
             if (it != mat_.end() && !it->second.empty()) {
                 const GivenValue& g = *it->second.begin()->second;
-                bad_.add(g.value.pos, said(*find_deck_variable(v), g) +
-                                          " has no effect unless IAERO = 3; allowed IAERO = 3 "
-                                          "with " +
-                                          v + ", or no " + v);
+                bad_.add(g.value.pos,
+                         said(*find_deck_variable(v), g) +
+                             " has no effect unless IAERO = 3; allowed IAERO = 3 "
+                             "with " +
+                             v + ", or no " + v);
             }
             continue;
         }
@@ -139,8 +140,7 @@ void Builder::check_strip_coefficients()
                     bad_.add(in_.missing_at,
                              std::string(v) + "(" + std::to_string(j) + "," + std::to_string(r) +
                                  ") is missing (required for every j = 1.." +
-                                 std::to_string(counts_.nstrip) + ", r = 1.." +
-                                 std::to_string(n_) +
+                                 std::to_string(counts_.nstrip) + ", r = 1.." + std::to_string(n_) +
                                  " when IBLADE = 3 and IAERO = 3); allowed finite complex");
                     r = n_ + 1;
                     break;

@@ -365,9 +365,10 @@ TEST(Deck, VariableTableHasDeckMdNames)
           "IPK",    "NPK",    "IFORCE",  "EO",      "FEXCH",  "FEXCA",  "FRFROM",  "FRTO",
           "NFRF",   "IWORST", "AFLIM",   "IARR",    "NARR",   "NSTRIP", "NMODE",   "SDR",
           "SCHORD", "SRHO",   "SSOVERC", "SSTAGGR", "SMACH",  "SRFREQ", "SETA",    "FMODE",
-          "GMASS",  "QMODE",  "AMODE",   "GAMMAM",  "DPIM",   "FNDM",   "FEXCM"})
+          "GMASS",  "QMODE",  "AMODE",   "GAMMAM",  "DPIM",   "FNDM",   "FEXCM",   "SCFA",
+          "SCMA",   "SCFQ",   "SCMQ"})
         EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
-    EXPECT_EQ(names.size(), 79u);
+    EXPECT_EQ(names.size(), 83u);
 }
 
 // ---- NAMELIST ASUP sizing (deck.cpp pre-scans NBLADE to declare ASUP N x N) ----

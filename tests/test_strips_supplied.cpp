@@ -24,7 +24,10 @@ constexpr int nblade = 6, nstrip = 3;
 struct Strip {
     double chord, soverc, staggr, mach, rfreq, eta;
 };
-Strip strip(int j) { return {0.1 + 0.01 * j, 0.7 + 0.1 * j, 30.0 + 2 * j, 0.5, 1.2 + 0.2 * j, 0.4}; }
+Strip strip(int j)
+{
+    return {0.1 + 0.01 * j, 0.7 + 0.1 * j, 30.0 + 2 * j, 0.5, 1.2 + 0.2 * j, 0.4};
+}
 
 // The deck: IAERO = 1 with the cascades, or IAERO = 3 with Smith's values
 // supplied and no cascade; extra is added to the group.
@@ -50,11 +53,10 @@ std::string deck(bool supplied, const std::string& extra = "")
         }
         const Cascade cascade{v.soverc, (90.0 - v.staggr) * (pi / 180.0), v.mach, v.rfreq};
         for (int r = 1; r <= nblade; ++r) {
-            const LeCoefficients k =
-                smith_coefficients(cascade, 2.0 * pi * r / nblade, options).c;
+            const LeCoefficients k = smith_coefficients(cascade, 2.0 * pi * r / nblade, options).c;
             auto z = [&](const char* name, cplx x) {
-                s << " " << name << "(" << j << "," << r << ") = (" << x.real() << ","
-                  << x.imag() << "),";
+                s << " " << name << "(" << j << "," << r << ") = (" << x.real() << "," << x.imag()
+                  << "),";
             };
             z("SCFA", k.cfa), z("SCMA", k.cma), z("SCFQ", k.cfq), z("SCMQ", k.cmq);
             s << "\n";
