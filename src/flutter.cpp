@@ -374,7 +374,7 @@ FlutterResult eigen_of(const FlutterInput& in, std::vector<cplx> z)
             m.shape[largest_index(mag)] = cplx(1.0, 0.0);
             m.harmonics = harmonic_strengths(m.shape, in.nmode);
             m.nd = signed_nodal_diameter(largest_index(m.harmonics) + 1, n);
-            if (in.nmode > 1) m.share = family_shares(m.shape, in.nmode);
+            m.share = family_shares(m.shape, in.nmode);
         }
         out.modes.push_back(std::move(m));
     }

@@ -42,8 +42,8 @@ struct FlutterMode {
     int nd = 0;               // signed nodal diameter of the largest harmonic (0 if no vector)
     std::vector<cplx> shape;  // y, size MN, largest component 1+0i (empty if not computed)
     std::vector<double> harmonics;  // |u_r|, r = 1..N, largest 1 (empty if not computed)
-    // nmode > 1: the share of each mode family in sum |y|^2 (sums to 1), kept
-    // for every eigenvalue whose vector was computed.
+    // The share of each mode family in sum |y|^2 (sums to 1; {1} for one
+    // family), kept for every eigenvalue whose vector was computed.
     std::vector<double> share;
     int pk_iterations = 0;    // IPK = 1: iterations that made it consistent (0: report form)
     double rfreq_mode = 0.0;  // IPK = 1: the lam of its coefficients, RFREQ Re sqrt(1+p)
