@@ -3,7 +3,7 @@
 // throw nml::Error (exit status 2 in mistflut); any other exception would be
 // exit 3 or a crash for a bad deck, so it is a bug here. A deck that reads
 // must give cases a routine can take: 2 <= N <= max_blades, per-blade arrays
-// of size N, supplied coefficients of size N, finite reals.
+// of size N, supplied coefficients of size N (NSTRIP N per strip), finite reals.
 #include "deck.hpp"
 
 #include <cmath>
@@ -45,9 +45,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             check(finite(c.gamma) && finite(c.dpi) && finite(c.jrat));
             check(std::isfinite(c.fref_hz) && c.fref_hz > 0.0);
             if (c.iaero == 2) check(c.cmeta.size() == n);
-            if (c.iaero == 3)
+            if (c.iaero == 3 && c.iblade != 3)
                 check(c.cfa.size() == n && c.cma.size() == n && c.cfq.size() == n &&
                       c.cmq.size() == n);
+            if (c.iaero == 3 && c.iblade == 3) {  // supplied per strip, [j N + r - 1]
+                const std::size_t js = static_cast<std::size_t>(c.nstrip) * n;
+                check(c.nstrip >= 1 && c.scfa.size() == js && c.scma.size() == js &&
+                      c.scfq.size() == js && c.scmq.size() == js);
+            }
             if (c.imech == 3) check(c.asup.size() == n * n && finite(c.asup));
         }
     } catch (const nml::Error&) {}
