@@ -47,13 +47,23 @@ case "$what" in
       --library=googletest --error-exitcode=1 --quiet -j"$jobs" \
       -I src -I namelist src namelist compare tests
 
-    # 2. The whole suite again under AddressSanitizer (with leak detection) and
+    # 2. The suite again under AddressSanitizer (with leak detection) and
     # UndefinedBehaviorSanitizer (first report fatal). No benchmarks there.
+    # Three tests are left to the ordinary run, each because it repeats code
+    # the sanitized suite already runs, at a cost it multiplies by three to
+    # five under the sanitizers: the card-form twin of the arrangement case
+    # (the search is regression.arrange_tp125; its one extra card is in the
+    # catalogue and the unit tests), every reference case drawn by gnuplot
+    # (the picture scripts are written, and checked, by the DrawnPictures and
+    # Plots unit tests), and the progress line on a pseudo-terminal (three
+    # runs of 4.6 s each, made long on purpose; progress.cpp is unit-tested).
+    asan_skip='^(regression[.]twin[.]arrange_tp125|Plots[.]EveryReferenceCasePictureFromTheBinary'
+    asan_skip="$asan_skip|badinput[.]progress_terminal)\$"
     cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMISTFLUT_SANITIZE=ON \
       -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=TRUE
     cmake --build build-asan -j"$jobs"
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-      ctest --test-dir build-asan --output-on-failure -j"$jobs"
+      ctest --test-dir build-asan --output-on-failure -j"$jobs" -E "$asan_skip"
 
     # 3. libFuzzer on the input readers, 60 s each, the three at once (each
     # from its committed seed corpus and dictionary of deck tokens; new inputs
