@@ -65,7 +65,10 @@ mf_test(test_report mf_run)
 add_test(NAME badinput.catalogue
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks/run_catalogue.sh
                  $<TARGET_FILE:mistflut> ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(badinput.catalogue PROPERTIES LABELS badinput TIMEOUT 300)
+# The catalogue is the longest test (about 260 runs of the binary, three to
+# five times slower under the sanitizers): a high COST makes ctest start it
+# first instead of leaving it as the tail of a parallel run.
+set_tests_properties(badinput.catalogue PROPERTIES LABELS badinput TIMEOUT 900 COST 1000)
 foreach(scenario numerical_ring_resonance numerical_overflow good_then_bad_decks
                  listing_missing_dir listing_is_dir csv_missing_dir csv_not_a_dir
                  csv_read_only disk_full_device disk_full_file options large_wheel
@@ -77,6 +80,7 @@ foreach(scenario numerical_ring_resonance numerical_overflow good_then_bad_decks
   set_tests_properties(badinput.${scenario} PROPERTIES LABELS badinput TIMEOUT 300
                        SKIP_RETURN_CODE 77)
 endforeach()
+set_tests_properties(badinput.large_wheel PROPERTIES COST 500)
 
 # mf_test on a source that does not exist must stop with its message (the
 # configuration of this tree is the proof that existing sources pass).
