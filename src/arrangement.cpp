@@ -200,8 +200,12 @@ Case arranged_case(const Case& c, const Arrangement& order)
 
 ArrangementObjective amplification_objective(const Case& c, const CaseResult& base)
 {
-    return [c, &base](const Arrangement& order) {
-        return -forced_response(arranged_case(c, order), base).amp.af;
+    // IPK = 1: the held-speed loads of the deck's own forced response, once
+    // (every arrangement's band clipped to their domain).
+    std::shared_ptr<const FrequencyLoads> loads;
+    if (c.ipk == 1) loads = forced_response(c, base).loads;
+    return [c, &base, loads](const Arrangement& order) {
+        return -forced_response(arranged_case(c, order), base, loads).amp.af;
     };
 }
 

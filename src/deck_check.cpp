@@ -306,7 +306,7 @@ void Builder::check_blade_model()
     check_frequency_or_departure("FBLADEB", "GAMMAB");
 }
 
-// IFORCE = 1 needs EO (0..N-1) and the report form (IPK = 0); IWORST = 1
+// IFORCE = 1 needs EO (0..N-1) (IPK = 1: the held-speed response); IWORST = 1
 // needs SIGMAF > 0; a band FRFROM < FRTO; FEXCH only with IBLADE = 2; the
 // forced-response variables do nothing without IFORCE = 1 (AFLIM without NMC);
 // the force shape of its blade model (check_force_shape).
@@ -346,11 +346,6 @@ void Builder::check_forced()
         bad_.add(value("IWORST").pos,
                  "IWORST = 1 searches mistuning patterns with |w_k/w0 - 1| <= SIGMAF, but "
                  "SIGMAF = 0; allowed SIGMAF > 0 with IWORST = 1");
-    if (has("IPK") && integer("IPK") == 1)
-        bad_.add(value("IPK").pos,
-                 "IPK = 1 with IFORCE = 1: the forced response takes the report form's "
-                 "coefficients at RFREQ (frequency-consistent coefficients over the band are "
-                 "not implemented); allowed IPK = 0 with IFORCE = 1");
 }
 
 // IFORCE = 1: the force shape of the blade model. IBLADE = 3 needs FEXCM(m)

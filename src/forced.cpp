@@ -182,11 +182,16 @@ std::vector<double> peak_grid(const ModalResponse& r, double lo, double hi)
 // (Illinois) on it to 1e-12 relative (it converges to a sign change from + to
 // -, a local maximum); otherwise golden section to 1e-9 relative, then the better of it
 // and the ends (a maximum at an end of the band).
-BladePeak refine_peak(const ModalResponse& r, int k, double a, double b)
+BladePeak refine_peak(const AmplitudeSlope& f, int k, double a, double b)
 {
+    auto amplitude2 = [&](int blade, double x) {
+        double a2 = 0.0, slope = 0.0;
+        f(blade, x, a2, slope);
+        return a2;
+    };
     double fa = 0.0, sa = 0.0, fb = 0.0, sb = 0.0;
-    amplitude2_and_slope(r, k, a, fa, sa);
-    amplitude2_and_slope(r, k, b, fb, sb);
+    f(k, a, fa, sa);
+    f(k, b, fb, sb);
     if (sa > 0.0 && sb < 0.0) {
         // Illinois (regula falsi halving the retained end's slope): superlinear,
         // and the bracket [a, b] keeps slope + at a, - at b throughout.
@@ -195,7 +200,7 @@ BladePeak refine_peak(const ModalResponse& r, int k, double a, double b)
             double x = b - sb * (b - a) / (sb - sa);
             if (!(x > a && x < b)) x = 0.5 * (a + b);
             double fx = 0.0, sx = 0.0;
-            amplitude2_and_slope(r, k, x, fx, sx);
+            f(k, x, fx, sx);
             if (sx == 0.0) return BladePeak{x, std::sqrt(fx)};
             if (sx > 0.0) {
                 a = x;
@@ -210,29 +215,29 @@ BladePeak refine_peak(const ModalResponse& r, int k, double a, double b)
             }
         }
         const double x = 0.5 * (a + b);
-        return BladePeak{x, std::sqrt(amplitude2(r, k, x))};
+        return BladePeak{x, std::sqrt(amplitude2(k, x))};
     }
     const double lo = a, hi = b, g = 0.5 * (std::sqrt(5.0) - 1.0);
     double x1 = b - g * (b - a), x2 = a + g * (b - a);
-    double f1 = amplitude2(r, k, x1), f2 = amplitude2(r, k, x2);
+    double f1 = amplitude2(k, x1), f2 = amplitude2(k, x2);
     while (b - a > 1e-9 * b) {
         if (f1 >= f2) {
             b = x2;
             x2 = x1;
             f2 = f1;
             x1 = b - g * (b - a);
-            f1 = amplitude2(r, k, x1);
+            f1 = amplitude2(k, x1);
         } else {
             a = x1;
             x1 = x2;
             f1 = f2;
             x2 = a + g * (b - a);
-            f2 = amplitude2(r, k, x2);
+            f2 = amplitude2(k, x2);
         }
     }
     double x = f1 >= f2 ? x1 : x2, fx = std::max(f1, f2);
     if (fa > fx || fb > fx) x = fa >= fb ? lo : hi;  // the maximum is at an end
-    return BladePeak{x, std::sqrt(amplitude2(r, k, x))};
+    return BladePeak{x, std::sqrt(amplitude2(k, x))};
 }
 
 }  // namespace
@@ -264,6 +269,12 @@ ModalResponse modal_response(int nblade, int nmode, const std::vector<cplx>& z,
 
 std::vector<cplx> blade_response(const ModalResponse& r, int k, double omega)
 {
+    if (r.held) {  // IPK = 1: the direct solve
+        std::vector<cplx> y, yk(r.nmode);
+        held_speed_solve(*r.held, omega, y);
+        for (int m = 0; m < r.nmode; ++m) yk[m] = y[static_cast<std::size_t>(m) * r.nblade + k];
+        return yk;
+    }
     const std::vector<cplx> d = resolvent(r, omega);
     std::vector<cplx> y(r.nmode);
     for (int m = 0; m < r.nmode; ++m) {
@@ -275,6 +286,11 @@ std::vector<cplx> blade_response(const ModalResponse& r, int k, double omega)
 
 double blade_amplitude(const ModalResponse& r, int k, double omega)
 {
+    if (r.held) {
+        double a2 = 0.0;
+        for (const cplx& y : blade_response(r, k, omega)) a2 += std::norm(y);
+        return std::sqrt(a2);
+    }
     return std::sqrt(amplitude2(r, k, omega));
 }
 
@@ -301,9 +317,18 @@ std::vector<BladePeak> rotor_peaks(const ModalResponse& r, double lo, double hi)
                 amp2[i * r.nblade + k] += std::norm(y);
             }
     }
-    std::vector<BladePeak> peaks(r.nblade);
-    for (int k = 0; k < r.nblade; ++k) {
-        auto at = [&](std::size_t i) { return amp2[i * r.nblade + k]; };
+    return located_peaks(x, amp2, r.nblade, [&r](int k, double w, double& a2, double& slope) {
+        amplitude2_and_slope(r, k, w, a2, slope);
+    });
+}
+
+std::vector<BladePeak> located_peaks(const std::vector<double>& x, const std::vector<double>& amp2,
+                                     int nblade, const AmplitudeSlope& f)
+{
+    const std::size_t nx = x.size();
+    std::vector<BladePeak> peaks(nblade);
+    for (int k = 0; k < nblade; ++k) {
+        auto at = [&](std::size_t i) { return amp2[i * nblade + k]; };
         double top = 0.0;
         for (std::size_t i = 0; i < nx; ++i) top = std::max(top, at(i));
         if (!std::isfinite(top)) throw NumericalFailure("forced response: amplitude not finite");
@@ -311,7 +336,7 @@ std::vector<BladePeak> rotor_peaks(const ModalResponse& r, double lo, double hi)
             const bool up = i == 0 || at(i) >= at(i - 1), down = i + 1 == nx || at(i) >= at(i + 1);
             if (!up || !down || at(i) < 0.5 * top) continue;  // |y| within sqrt 2
             const BladePeak p =
-                refine_peak(r, k, x[i == 0 ? 0 : i - 1], x[std::min(i + 1, nx - 1)]);
+                refine_peak(f, k, x[i == 0 ? 0 : i - 1], x[std::min(i + 1, nx - 1)]);
             if (p.amp > peaks[k].amp) peaks[k] = p;
         }
     }

@@ -11,7 +11,10 @@
 
 #include "analysis.hpp"
 #include "deck.hpp"
+#include "forced_pk.hpp"
 
+#include <functional>
+#include <memory>
 #include <vector>
 
 namespace mistflut {
@@ -23,6 +26,9 @@ struct ModalResponse {
     std::vector<cplx> lambda;  // eigenvalues of Z, 1 + nu_j
     std::vector<cplx> b;
     std::vector<cplx> fshape;  // the force shape (M), the reference of the printed phase
+    // IPK = 1: the held-speed system; the response at Omega is then its direct
+    // solve (lambda and b stay the report form's, the band's reference).
+    std::shared_ptr<const HeldSpeedSystem> held;
 };
 
 // The modal response of Z (D x D row-major) to the load g = abar f (size D):
@@ -55,6 +61,12 @@ struct BladePeak {
 // the slope changes sign there, else by golden section. peaks[k] for blade k.
 std::vector<BladePeak> rotor_peaks(const ModalResponse& r, double lo, double hi);
 
+// The refinement of rotor_peaks on any response: f(k, Omega, |y_k|^2,
+// d|y_k|^2/dOmega); amp2[i N + k] the samples at ascending x.
+using AmplitudeSlope = std::function<void(int, double, double&, double&)>;
+std::vector<BladePeak> located_peaks(const std::vector<double>& x, const std::vector<double>& amp2,
+                                     int nblade, const AmplitudeSlope& f);
+
 // The force shape of a case's blade model: IBLADE = 1 (FEXCA); IBLADE = 2
 // (FEXCH, FEXCA); other models their modal forces FEXCM(m), nmode of them.
 std::vector<cplx> force_shape(const Case& c, int nmode);
@@ -71,6 +83,8 @@ struct Band {
     double lo = 0.0, hi = 0.0;
 };
 Band forced_band(const Case& c, const std::vector<cplx>& lambda);
+// IPK = 1: a band clipped to the loads' interpolation domain.
+Band held_band(const Band& b, const FrequencyLoads& loads);
 
 // The tuned rotor of a case: every blade the reference blade (GAMMA = 0,
 // JRAT = 1, DPI the mean of the blades'; IBLADE = 2 also GAMMAB = 0, DPIB the
@@ -85,9 +99,12 @@ Case tuned_case(const Case& c);
 struct TunedPeak {
     ModalResponse wave;  // one "blade": the wave's amplitude
     BladePeak peak;
+    Band band;  // the tuned poles -5 % .. +5 % (report form)
     bool travelling_wave = true;
 };
-TunedPeak tuned_peak(const Case& c, const CaseResult& base);
+// IPK = 1 (loads given): the wave's held-speed M x M system, its peak by
+// held_speed_peaks in the same band.
+TunedPeak tuned_peak(const Case& c, const CaseResult& base, const FrequencyLoads* loads = nullptr);
 
 // One rotor's amplification: AF = largest blade peak / tuned peak.
 struct Amplification {
@@ -105,17 +122,26 @@ double whitehead_bound(int nblade);
 // The parts that do not change are formed once.
 class SampleSystem {
 public:
-    SampleSystem(const Case& c, const CaseResult& base);
+    // IPK = 1: loads given; the samples' held-speed systems are formed the same way.
+    SampleSystem(const Case& c, const CaseResult& base, const FrequencyLoads* loads = nullptr);
     // Z and g for these gamma (size N); throws NumericalFailure on non-finite entries.
     void build(const std::vector<double>& gamma, std::vector<cplx>& z, std::vector<cplx>& g) const;
     int dim() const { return dim_; }
     int nmode() const { return nmode_; }
     const std::vector<cplx>& fshape() const { return fshape_; }
+    bool held() const { return held_; }
+    // IPK = 1: the sample's held-speed system (diagonal d as build's).
+    HeldSpeedSystem held_system(const std::vector<double>& gamma) const;
+    double domain_lo() const { return aload_.lo(); }
+    double domain_hi() const { return aload_.hi(); }
 
 private:
     const Case& c_;
     int dim_ = 0, nmode_ = 1;
     std::vector<cplx> jpa_, support_part_, f_, sf_, fshape_;
+    bool held_ = false;
+    std::vector<cplx> mbar_, support_mbar_;  // Mbar, S Mbar
+    PiecewiseSeries aload_, support_aload_;  // Aload, S Aload
 };
 
 // The amplification of the rotor with torsion frequencies gamma.
@@ -130,7 +156,14 @@ struct ForcedResult {
     Amplification amp;
     Band band;
     std::vector<double> curve_hz;  // NFRF frequencies, FRFROM..FRTO
+    // IPK = 1: the interpolated held-speed loads (their nodes and bound).
+    std::shared_ptr<const FrequencyLoads> loads;
 };
-ForcedResult forced_response(const Case& c, const CaseResult& base);
+// IPK = 1: loads over the hull of the deck's and the tuned band (widened by
+// 5 SIGMAF each side with NMC > 0 or IWORST = 1), or the given ones (an
+// arrangement search reuses the deck's); every band clipped to their domain.
+ForcedResult forced_response(const Case& c, const CaseResult& base,
+                             std::shared_ptr<const FrequencyLoads> loads = nullptr,
+                             int nthreads = 1);
 
 }  // namespace mistflut

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 
 namespace mistflut {
@@ -44,9 +45,37 @@ bool wave_block(int nblade, int nmode, int eo, const std::vector<cplx>& z, std::
     return circulant;
 }
 
+// IPK = 1: the wave's (or the whole tuned rotor's) held-speed system.
+void tuned_held(const FlutterInput& in, const FrequencyLoads& loads, int nblade, int eo,
+                const std::vector<cplx>& gr, TunedPeak& tp)
+{
+    auto sys = std::make_shared<HeldSpeedSystem>(held_speed_system(in, loads, gr));
+    if (tp.travelling_wave) {
+        sys->nblade = 1;
+        std::vector<cplx> block;
+        wave_block(nblade, in.nmode, eo, sys->rm, block);
+        sys->rm = block;
+        for (ChebyshevSeries& panel : sys->load.panels)
+            for (std::vector<cplx>& coef : panel.coef) {
+                wave_block(nblade, in.nmode, eo, coef, block);
+                coef = block;
+            }
+    }
+    const Band b = held_band(tp.band, loads);
+    tp.peak = BladePeak{};
+    for (const BladePeak& p : held_speed_peaks(*sys, b.lo, b.hi))
+        if (p.amp > tp.peak.amp) tp.peak = p;
+    tp.wave.held = sys;
+}
+
 }  // namespace
 
-TunedPeak tuned_peak(const Case& c, const CaseResult& base)
+Band held_band(const Band& b, const FrequencyLoads& loads)
+{
+    return Band{std::max(b.lo, loads.aload.lo()), std::min(b.hi, loads.aload.hi())};
+}
+
+TunedPeak tuned_peak(const Case& c, const CaseResult& base, const FrequencyLoads* loads)
 {
     const Case t = tuned_case(c);
     const FlutterInput in = case_flutter_input(t, base, base.support, 1.0);
@@ -66,18 +95,26 @@ TunedPeak tuned_peak(const Case& c, const CaseResult& base)
         for (int n = 0; n < in.nmode; ++n)
             for (int m = 0; m < in.nmode; ++m) gr[n] += ar[n * in.nmode + m] * fshape[m];
         tp.wave = modal_response(1, in.nmode, zr, gr, fshape);
-        const Band b = forced_band(own, tp.wave.lambda);
-        tp.peak = rotor_peaks(tp.wave, b.lo, b.hi)[0];
+        tp.band = forced_band(own, tp.wave.lambda);
+        if (loads)
+            tuned_held(in, *loads, c.nblade, c.eo, gr, tp);
+        else
+            tp.peak = rotor_peaks(tp.wave, tp.band.lo, tp.band.hi)[0];
         return tp;
     }
     tp.wave = modal_response(c.nblade, in.nmode, z, g, fshape);
-    const Band b = forced_band(own, tp.wave.lambda);
-    for (const BladePeak& p : rotor_peaks(tp.wave, b.lo, b.hi))
+    tp.band = forced_band(own, tp.wave.lambda);
+    if (loads) {
+        tuned_held(in, *loads, c.nblade, c.eo, g, tp);
+        return tp;
+    }
+    for (const BladePeak& p : rotor_peaks(tp.wave, tp.band.lo, tp.band.hi))
         if (p.amp > tp.peak.amp) tp.peak = p;
     return tp;
 }
 
-SampleSystem::SampleSystem(const Case& c, const CaseResult& base) : c_(c)
+SampleSystem::SampleSystem(const Case& c, const CaseResult& base, const FrequencyLoads* loads)
+    : c_(c)
 {
     // Z = abar (Mbar + A) with abar = D + S, D the diagonal blade compliance
     // (what a sample changes) and S the support: Z = D (Mbar + A) + S (Mbar + A)
@@ -101,6 +138,47 @@ SampleSystem::SampleSystem(const Case& c, const CaseResult& base) : c_(c)
         support_part_ = assemble_z(sup);
         sf_ = compliance_times(sup.abar, f_);
     }
+    if (!loads) return;
+    // IPK = 1: H = I - Omega^2 (D + S) Mbar - (D + S) Aload(Omega), the parts
+    // with S formed once (S Aload as a series).
+    held_ = true;
+    FlutterInput still = unit;
+    still.cm.clear();
+    still.qaero.clear();
+    mbar_ = assemble_z(still);
+    aload_ = loads->aload;
+    support_mbar_.assign(nn, cplx(0.0, 0.0));
+    support_aload_ = aload_;
+    for (ChebyshevSeries& panel : support_aload_.panels)
+        for (std::vector<cplx>& coef : panel.coef)
+            std::fill(coef.begin(), coef.end(), cplx(0.0, 0.0));
+    if (!base.support.empty()) {
+        still.abar = support_on_twist(c, base.support);
+        support_mbar_ = assemble_z(still);
+        support_aload_ = series_times(still.abar, aload_);
+    }
+}
+
+HeldSpeedSystem SampleSystem::held_system(const std::vector<double>& gamma) const
+{
+    const std::vector<cplx> d = blade_compliance_diagonal(c_, gamma, 1.0);
+    HeldSpeedSystem h;
+    h.nblade = c_.nblade;
+    h.nmode = nmode_;
+    h.rm = support_mbar_;
+    h.load = support_aload_;
+    h.g = sf_;
+    for (int j = 0; j < dim_; ++j) {
+        h.g[j] += d[j] * f_[j];
+        for (int k = 0; k < dim_; ++k) {
+            const std::size_t at = static_cast<std::size_t>(j) * dim_ + k;
+            h.rm[at] += d[j] * mbar_[at];
+            for (std::size_t p = 0; p < h.load.panels.size(); ++p)
+                for (std::size_t i = 0; i < h.load.panels[p].coef.size(); ++i)
+                    h.load.panels[p].coef[i][at] += d[j] * aload_.panels[p].coef[i][at];
+        }
+    }
+    return h;
 }
 
 void SampleSystem::build(const std::vector<double>& gamma, std::vector<cplx>& z,
@@ -126,12 +204,35 @@ Amplification sample_amplification(const SampleSystem& s, const Case& c,
 {
     std::vector<cplx> z, g;
     s.build(gamma, z, g);
+    if (s.held()) {  // IPK = 1: the report form's poles for the band, then direct solves
+        std::vector<cplx> lambda, none;
+        complex_eigen(s.dim(), z, false, lambda, none);
+        const Band b = forced_band(c, lambda);
+        const Band h{std::max(b.lo, s.domain_lo()), std::min(b.hi, s.domain_hi())};
+        return amplification(held_speed_peaks(s.held_system(gamma), h.lo, h.hi), tuned_amp,
+                             c.fref_hz);
+    }
     const ModalResponse r = modal_response(c.nblade, s.nmode(), z, g, s.fshape());
     const Band b = forced_band(c, r.lambda);
     return amplification(rotor_peaks(r, b.lo, b.hi), tuned_amp, c.fref_hz);
 }
 
-ForcedResult forced_response(const Case& c, const CaseResult& base)
+// IPK = 1: the domain of the loads, the hull of the deck's band and the
+// tuned band, widened by 5 SIGMAF each side for samples.
+std::shared_ptr<const FrequencyLoads> domain_loads(const Case& c, const CaseResult& base,
+                                                   const Band& deck, int nthreads)
+{
+    const TunedPeak report = tuned_peak(c, base);
+    double lo = std::min(deck.lo, report.band.lo), hi = std::max(deck.hi, report.band.hi);
+    if (c.nmc > 0 || c.iworst == 1) {
+        lo *= std::max(0.5, 1.0 - 5.0 * c.sigmaf);
+        hi *= 1.0 + 5.0 * c.sigmaf;
+    }
+    return std::make_shared<const FrequencyLoads>(interpolate_loads(c, lo, hi, nthreads));
+}
+
+ForcedResult forced_response(const Case& c, const CaseResult& base,
+                             std::shared_ptr<const FrequencyLoads> loads, int nthreads)
 {
     ForcedResult fr;
     const FlutterInput in = case_flutter_input(c, base, base.support, 1.0);
@@ -140,8 +241,17 @@ ForcedResult forced_response(const Case& c, const CaseResult& base)
         compliance_times(in.abar, engine_order_force(c.nblade, c.eo, fshape));
     fr.rotor = modal_response(c.nblade, in.nmode, assemble_z(in), g, fshape);
     fr.band = forced_band(c, fr.rotor.lambda);
-    fr.peaks = rotor_peaks(fr.rotor, fr.band.lo, fr.band.hi);
-    fr.tuned = tuned_peak(c, base);
+    if (c.ipk == 1) {
+        fr.loads = loads ? loads : domain_loads(c, base, fr.band, nthreads);
+        fr.band = held_band(fr.band, *fr.loads);
+        fr.rotor.held =
+            std::make_shared<const HeldSpeedSystem>(held_speed_system(in, *fr.loads, g));
+        fr.peaks = held_speed_peaks(*fr.rotor.held, fr.band.lo, fr.band.hi);
+        fr.tuned = tuned_peak(c, base, fr.loads.get());
+    } else {
+        fr.peaks = rotor_peaks(fr.rotor, fr.band.lo, fr.band.hi);
+        fr.tuned = tuned_peak(c, base);
+    }
     fr.amp = amplification(fr.peaks, fr.tuned.peak.amp, c.fref_hz);
     for (int i = 0; i < c.nfrf; ++i)
         fr.curve_hz.push_back(c.fref_hz *

@@ -123,11 +123,11 @@ PercentileEstimate percentile_estimate(const std::vector<double>& ascending, dou
 }
 
 ForcedMonteCarlo forced_monte_carlo(const Case& c, const CaseResult& base, double tuned_amp,
-                                    int nthreads)
+                                    int nthreads, const FrequencyLoads* loads)
 {
     ForcedMonteCarlo mc;
     mc.samples.resize(c.nmc);
-    const SampleSystem sys(c, base);
+    const SampleSystem sys(c, base, loads);
     parallel_for(c.nmc, nthreads, [&](int i) {
         const std::vector<double> gamma =
             gamma_of(sample_deviation(c, i + 1), "Monte Carlo sample " + std::to_string(i + 1));
@@ -139,9 +139,9 @@ ForcedMonteCarlo forced_monte_carlo(const Case& c, const CaseResult& base, doubl
 }
 
 WorstCase worst_case(const Case& c, const CaseResult& base, double tuned_amp,
-                     const ForcedMonteCarlo* mc, int nthreads)
+                     const ForcedMonteCarlo* mc, int nthreads, const FrequencyLoads* loads)
 {
-    const SampleSystem sys(c, base);
+    const SampleSystem sys(c, base, loads);
     const int n = c.nblade;
     WorstCase w;
     const std::vector<std::vector<double>> first = starts(c, mc);
@@ -200,16 +200,17 @@ WorstCase worst_case(const Case& c, const CaseResult& base, double tuned_amp,
 ForcedStudy forced_study(const Case& c, const CaseResult& base, int nthreads)
 {
     ForcedStudy st;
-    st.deck = forced_response(c, base);
+    st.deck = forced_response(c, base, nullptr, nthreads);
+    const FrequencyLoads* loads = st.deck.loads.get();  // IPK = 1
     const double tuned = st.deck.tuned.peak.amp;
     if (c.nmc > 0) {
         st.have_monte_carlo = true;
-        st.monte_carlo = forced_monte_carlo(c, base, tuned, nthreads);
+        st.monte_carlo = forced_monte_carlo(c, base, tuned, nthreads, loads);
     }
     if (c.iworst == 1) {
         st.have_worst = true;
-        st.worst =
-            worst_case(c, base, tuned, st.have_monte_carlo ? &st.monte_carlo : nullptr, nthreads);
+        st.worst = worst_case(c, base, tuned, st.have_monte_carlo ? &st.monte_carlo : nullptr,
+                              nthreads, loads);
     }
     return st;
 }

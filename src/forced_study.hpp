@@ -47,10 +47,12 @@ struct ForcedStudy {
     WorstCase worst;
 };
 
+// IPK = 1: loads (the deck's forced response's) make every sample's system the
+// held-speed one (forced_pk.hpp).
 // AF of every Monte Carlo sample of c (gamma_k = (1 + SIGMAF z_k)^2 - 1 from
 // sample_normals(ISEED, s, N), as the flutter Monte Carlo) and its statistics.
 ForcedMonteCarlo forced_monte_carlo(const Case& c, const CaseResult& base, double tuned_amp,
-                                    int nthreads);
+                                    int nthreads, const FrequencyLoads* loads = nullptr);
 
 // The worst-case search of docs/theory.md §8.3: starts (the alternating
 // pattern, two seeded random patterns, the three worst Monte Carlo samples
@@ -61,7 +63,8 @@ ForcedMonteCarlo forced_monte_carlo(const Case& c, const CaseResult& base, doubl
 // it improves, and h doubles (at most SIGMAF/2); else h halves. From h =
 // SIGMAF/2 down to 1e-4 SIGMAF, at most 300 steps.
 WorstCase worst_case(const Case& c, const CaseResult& base, double tuned_amp,
-                     const ForcedMonteCarlo* mc, int nthreads);
+                     const ForcedMonteCarlo* mc, int nthreads,
+                     const FrequencyLoads* loads = nullptr);
 
 // All of it for a case with IFORCE = 1.
 ForcedStudy forced_study(const Case& c, const CaseResult& base, int nthreads);

@@ -36,6 +36,31 @@ std::string shape_text(const Case& c, const std::vector<cplx>& fshape)
     return s + "\n";
 }
 
+// IPK = 1: the held-speed system, the interpolation nodes and the bound.
+std::string held_speed_text(const FrequencyLoads& l, double fref_hz)
+{
+    std::string s =
+        "  IPK = 1: FLOW SPEED HELD, (I - OMEGA^2 ABAR MBAR - ABAR ALOAD(OMEGA)) Y = ABAR F\n"
+        "  SOLVED DIRECTLY (LU) AT EVERY FREQUENCY, ALOAD WITH SMITH'S COEFFICIENTS AT\n"
+        "  LAM = OMEGA RFREQ, CHEBYSHEV-INTERPOLATED BETWEEN " +
+        std::to_string(l.nodes.size()) + " EVALUATED FREQUENCIES ON " +
+        std::to_string(l.aload.panels.size()) + " PANELS\n";
+    if (!l.crossings.empty()) {
+        s += "  PANELS END AT THE ACOUSTIC RESONANCE CROSSINGS HZ:";
+        for (std::size_t i = 0; i < l.crossings.size(); ++i)
+            s += (i > 0 && i % 6 == 0 ? "\n           " : "") + ff(l.crossings[i] * fref_hz, 12, 4);
+        s += "\n";
+    }
+    s += printf_string("  %s HZ TO %s HZ; INTERPOLATION ERROR <= %s OF THE LARGEST LOAD (%s)\n",
+                       ff(l.aload.lo() * fref_hz, 12, 4).c_str(),
+                       ff(l.aload.hi() * fref_hz, 12, 4).c_str(), fe(l.bound, 9, 2).c_str(),
+                       l.converged ? "WITHIN THE TOLERANCE 1E-6" : "ABOVE THE TOLERANCE 1E-6");
+    s += "  NODES HZ:";
+    for (std::size_t i = 0; i < l.nodes.size(); ++i)
+        s += (i > 0 && i % 6 == 0 ? "\n           " : "") + ff(l.nodes[i] * fref_hz, 12, 4);
+    return s + "\n  PEAKS NEAR THE POLES OF THE LOADS FROZEN AT 7 ANCHORS OF THE BAND";
+}
+
 std::string deck_section(const Case& c, const ForcedResult& r)
 {
     std::string s = heading("FORCED RESPONSE");
@@ -44,8 +69,12 @@ std::string deck_section(const Case& c, const ForcedResult& r)
         "  ENGINE ORDER EO = %d, BLADE K FORCED WITH EXP(I K BETA_EO), BETA_EO = %s DEG\n", c.eo,
         ff(beta, 11, 6).c_str());
     s += shape_text(c, r.rotor.fshape);
-    s += "  (I - OMEGA^2 Z) Y = ABAR F WITH THE EIGENPROBLEM'S Z (REPORT FORM), FROM ONE\n"
-         "  EIGEN-DECOMPOSITION (LEFT AND RIGHT VECTORS); AMPLITUDE |Y_K| PER UNIT FORCE / ";
+    if (r.loads)
+        s += held_speed_text(*r.loads, c.fref_hz);
+    else
+        s += "  (I - OMEGA^2 Z) Y = ABAR F WITH THE EIGENPROBLEM'S Z (REPORT FORM), FROM ONE\n"
+             "  EIGEN-DECOMPOSITION (LEFT AND RIGHT VECTORS)";
+    s += "; AMPLITUDE |Y_K| PER UNIT FORCE / ";
     s += c.iblade == 3 ? "(GMASS(1) W0^2),\n  |Y_K| THE 2-NORM OF BLADE K'S MODAL COORDINATES\n"
                        : "K0\n";
     s += printf_string(

@@ -110,6 +110,8 @@ mf_test(test_strips mf_run)
 mf_test(test_strip_studies mf_run)
 mf_test(test_strips_supplied mf_run)
 mf_test(test_forced_strips mf_run)
+# The held-speed (IPK = 1) forced response.
+mf_test(test_forced_pk mf_run)
 
 # No reference to a missing document (label docs): every .md path
 # and every path into the shared directory beside the repository cited by a

@@ -1,0 +1,358 @@
+// The held-speed forced response, IPK = 1: interpolated loads, direct solves
+// and located peaks (forced_pk.hpp; docs/theory.md §8.3).
+#include "forced_pk.hpp"
+
+#include "failure.hpp"
+#include "forced.hpp"
+#include "lapack.hpp"
+#include "parallel.hpp"
+#include "strips.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+
+namespace mistflut {
+
+namespace {
+
+constexpr int anchors = 7;  // frozen-load decompositions of held_speed_poles
+
+// Lobatto node i of n intervals, x = cos(pi i / n), on the panel [lo, hi]
+// through Omega = lo + (hi - lo) sin^2(pi s / 2), s = (1 + x)/2: a square-root
+// branch point at either end (an acoustic resonance crossing) becomes
+// analytic in s.
+double lobatto(double lo, double hi, int i, int n)
+{
+    const double sn = std::sin(0.25 * pi * (1.0 + std::cos(pi * i / n)));
+    return lo + (hi - lo) * sn * sn;
+}
+
+// The Chebyshev coefficients of the values f[i] at the n + 1 Lobatto nodes:
+// a_j = (2/n) sum'' f_i cos(pi i j / n), a_0 and a_n halved.
+ChebyshevSeries lobatto_series(double lo, double hi, const std::vector<std::vector<cplx>>& f)
+{
+    const int n = static_cast<int>(f.size()) - 1;
+    const std::size_t size = f[0].size();
+    ChebyshevSeries s;
+    s.lo = lo;
+    s.hi = hi;
+    s.coef.assign(n + 1, std::vector<cplx>(size, cplx(0.0, 0.0)));
+    for (int j = 0; j <= n; ++j) {
+        for (int i = 0; i <= n; ++i) {
+            const double w = (i == 0 || i == n ? 0.5 : 1.0) * std::cos(pi * i * j / n) * 2.0 / n;
+            for (std::size_t e = 0; e < size; ++e) s.coef[j][e] += w * f[i][e];
+        }
+        if (j == 0 || j == n)
+            for (cplx& v : s.coef[j]) v *= 0.5;
+    }
+    return s;
+}
+
+double largest(const std::vector<std::vector<cplx>>& f)
+{
+    double big = 0.0;
+    for (const std::vector<cplx>& v : f)
+        for (const cplx& x : v) big = std::max(big, std::abs(x));
+    return big;
+}
+
+// Row-major D x D product a b.
+std::vector<cplx> product(std::size_t d, const std::vector<cplx>& a, const std::vector<cplx>& b)
+{
+    std::vector<cplx> p(d * d, cplx(0.0, 0.0));
+    for (std::size_t i = 0; i < d; ++i)
+        for (std::size_t k = 0; k < d; ++k) {
+            const cplx x = a[i * d + k];
+            if (x == cplx(0.0, 0.0)) continue;
+            for (std::size_t j = 0; j < d; ++j) p[i * d + j] += x * b[k * d + j];
+        }
+    return p;
+}
+
+}  // namespace
+
+void series_at(const PiecewiseSeries& p, double omega, std::vector<cplx>& value,
+               std::vector<cplx>* slope)
+{
+    std::size_t at = 0;
+    while (at + 1 < p.panels.size() && omega > p.panels[at].hi) ++at;
+    const ChebyshevSeries& s = p.panels[at];
+    const std::size_t n = s.coef.size(), size = s.coef[0].size();
+    const double width = s.hi - s.lo;
+    const double q = std::min(1.0, std::max(0.0, (omega - s.lo) / width));
+    const double sv = 2.0 / pi * std::asin(std::sqrt(q)), x = 2.0 * sv - 1.0;
+    const double domega_dx = 0.25 * pi * width * std::sin(pi * sv);  // 0 at a panel's end
+    // T_j(x) and T_j'(x) = j U_{j-1}(x) by their recurrences.
+    std::vector<double> t(n), dt(n, 0.0), u(n + 1);
+    t[0] = 1.0;
+    u[0] = 1.0;
+    if (n > 1) t[1] = x;
+    u[1] = 2.0 * x;
+    for (std::size_t j = 2; j < n; ++j) t[j] = 2.0 * x * t[j - 1] - t[j - 2];
+    for (std::size_t j = 2; j <= n; ++j) u[j] = 2.0 * x * u[j - 1] - u[j - 2];
+    if (domega_dx > 0.0)
+        for (std::size_t j = 1; j < n; ++j) dt[j] = static_cast<double>(j) * u[j - 1] / domega_dx;
+    value.assign(size, cplx(0.0, 0.0));
+    if (slope) slope->assign(size, cplx(0.0, 0.0));
+    for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t e = 0; e < size; ++e) {
+            value[e] += t[j] * s.coef[j][e];
+            if (slope) (*slope)[e] += dt[j] * s.coef[j][e];
+        }
+}
+
+PiecewiseSeries series_times(const std::vector<cplx>& m, const PiecewiseSeries& s)
+{
+    if (m.empty()) return s;
+    PiecewiseSeries out = s;
+    const std::size_t d =
+        static_cast<std::size_t>(std::llround(std::sqrt(static_cast<double>(m.size()))));
+    for (ChebyshevSeries& panel : out.panels)
+        for (std::vector<cplx>& c : panel.coef) c = product(d, m, c);
+    return out;
+}
+
+std::vector<double> resonance_crossings(const Case& c, double lo, double hi)
+{
+    std::vector<std::function<Cascade(double)>> cascades;
+    if (c.iblade == 3) {
+        for (int j = 0; j < c.nstrip; ++j)
+            cascades.push_back([&c, j](double w) { return strip_cascade(c, j, w); });
+    } else {
+        cascades.push_back([&c](double w) {
+            Case s = c;
+            s.rfreq = w * c.rfreq;
+            return case_cascade(s);
+        });
+    }
+    std::vector<double> out;
+    const int grid = 400;
+    for (const auto& cascade : cascades)
+        for (int branch = 0; branch < 2; ++branch)
+            for (int r = 1; r <= c.nblade; ++r) {
+                const double beta = 2.0 * pi * r / c.nblade;
+                auto miss = [&](double w) {
+                    const Resonance res = acoustic_resonance(cascade(w));
+                    return std::remainder((branch == 0 ? res.beta_plus : res.beta_minus) - beta,
+                                          2.0 * pi);
+                };
+                double a = lo, fa = miss(a);
+                for (int i = 1; i <= grid; ++i) {
+                    double b = lo + (hi - lo) * i / grid, fb = miss(b);
+                    const double next = b, fnext = fb;
+                    if ((fa < 0.0) != (fb < 0.0) && std::fabs(fa) < 0.5 * pi &&
+                        std::fabs(fb) < 0.5 * pi) {
+                        for (int it = 0; it < 100 && b - a > 1e-15 * b; ++it) {
+                            const double m = 0.5 * (a + b), fm = miss(m);
+                            if ((fm < 0.0) == (fa < 0.0)) {
+                                a = m;
+                                fa = fm;
+                            } else {
+                                b = m;
+                            }
+                        }
+                        out.push_back(0.5 * (a + b));
+                    }
+                    a = next;
+                    fa = fnext;
+                }
+            }
+    std::sort(out.begin(), out.end());
+    std::vector<double> kept;  // crossings closer than 1e-9 relative are one
+    for (double w : out)
+        if (w > lo * (1.0 + 1e-9) && w < hi * (1.0 - 1e-9) &&
+            (kept.empty() || w - kept.back() > 1e-9 * w))
+            kept.push_back(w);
+    return kept;
+}
+
+// In:  the case (RFREQ = lam0; IBLADE = 3 the strips' SRFREQ), Omega.
+// Out: (mu/lam0^2) Abar(Omega lam0), the loads of flutter_input (IBLADE 1, 2:
+//      mu/lam^2 at lam = Omega lam0, times Omega^2) or strip_flutter_input
+//      (IBLADE = 3: weights at lam_j0 already), as assemble_z with abar = I
+//      minus the same without loads.
+std::vector<cplx> held_speed_loads(const Case& c, double omega, int nthreads)
+{
+    FlutterInput in;
+    double scale = 1.0;
+    if (c.iblade == 3) {
+        in = strip_flutter_input(c, strip_aerodynamics(c, omega, nthreads), omega, 1.0);
+    } else {
+        Case s = c;
+        s.rfreq = omega * c.rfreq;
+        in = flutter_input(s, case_phases(s), {}, 1.0);
+        scale = omega * omega;
+    }
+    const std::size_t d = static_cast<std::size_t>(in.nblade) * in.nmode;
+    in.abar.assign(d * d, cplx(0.0, 0.0));
+    for (std::size_t k = 0; k < d; ++k) in.abar[k * d + k] = 1.0;
+    std::vector<cplx> a = assemble_z(in);
+    in.cm.clear();
+    in.qaero.clear();
+    const std::vector<cplx> m = assemble_z(in);
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] = scale * (a[i] - m[i]);
+    return a;
+}
+
+// Level n (n + 1 nodes) checked at the n midpoints in angle, which are level
+// 2n's new nodes: the error of level n there relative to the largest entry
+// is the panel's bound, and the series kept is level 2n's (all nodes).
+ChebyshevSeries panel_series(const Case& c, double lo, double hi, int nthreads, FrequencyLoads& out)
+{
+    int n = 4;
+    std::vector<std::vector<cplx>> f(n + 1);
+    parallel_for(n + 1, nthreads,
+                 [&](int i) { f[i] = held_speed_loads(c, lobatto(lo, hi, i, n)); });
+    double err = 0.0;
+    for (;;) {
+        const ChebyshevSeries level = lobatto_series(lo, hi, f);
+        std::vector<std::vector<cplx>> fine(2 * n + 1);
+        for (int i = 0; i <= n; ++i) fine[2 * i] = f[i];
+        parallel_for(n, nthreads, [&](int i) {
+            fine[2 * i + 1] = held_speed_loads(c, lobatto(lo, hi, 2 * i + 1, 2 * n));
+        });
+        const double big = std::max(largest(fine), 1e-300);
+        err = 0.0;
+        PiecewiseSeries one;
+        one.panels.push_back(level);
+        std::vector<cplx> v;
+        for (int i = 0; i < n; ++i) {
+            series_at(one, lobatto(lo, hi, 2 * i + 1, 2 * n), v);
+            for (std::size_t e = 0; e < v.size(); ++e)
+                err = std::max(err, std::abs(v[e] - fine[2 * i + 1][e]) / big);
+        }
+        f.swap(fine);
+        n *= 2;
+        if (err <= held_speed_tolerance || n >= held_speed_max_intervals) break;
+    }
+    for (const std::vector<cplx>& v : f)
+        for (const cplx& x : v)
+            if (!std::isfinite(x.real()) || !std::isfinite(x.imag()))
+                throw NumericalFailure("IPK = 1 forced response: a load is not finite");
+    out.bound = std::max(out.bound, err);
+    for (int i = n; i >= 0; --i)
+        if (out.nodes.empty() || lobatto(lo, hi, i, n) > out.nodes.back())
+            out.nodes.push_back(lobatto(lo, hi, i, n));
+    return lobatto_series(lo, hi, f);
+}
+
+FrequencyLoads interpolate_loads(const Case& c, double lo, double hi, int nthreads)
+{
+    if (!(lo > 0.0 && hi > lo))
+        throw std::invalid_argument("interpolate_loads: the band is not 0 < lo < hi");
+    FrequencyLoads out;
+    out.crossings = resonance_crossings(c, lo, hi);
+    std::vector<double> ends{lo};
+    ends.insert(ends.end(), out.crossings.begin(), out.crossings.end());
+    ends.push_back(hi);
+    for (std::size_t p = 0; p + 1 < ends.size(); ++p)
+        out.aload.panels.push_back(panel_series(c, ends[p], ends[p + 1], nthreads, out));
+    out.converged = out.bound <= held_speed_tolerance;
+    return out;
+}
+
+void held_speed_solve(const HeldSpeedSystem& s, double omega, std::vector<cplx>& y,
+                      std::vector<cplx>* dy)
+{
+    const int n = static_cast<int>(s.g.size());
+    const std::size_t d = s.g.size();
+    std::vector<cplx> l, dl;
+    series_at(s.load, omega, l, dy ? &dl : nullptr);
+    std::vector<cplx> h(d * d);  // column-major
+    for (std::size_t i = 0; i < d; ++i)
+        for (std::size_t j = 0; j < d; ++j)
+            h[i + j * d] = (i == j ? 1.0 : 0.0) - omega * omega * s.rm[i * d + j] - l[i * d + j];
+    std::vector<int> ipiv(d);
+    int info = 0, one = 1;
+    zgetrf_(&n, &n, h.data(), &n, ipiv.data(), &info);
+    if (info != 0)
+        throw NumericalFailure("IPK = 1 forced response: zgetrf info = " + std::to_string(info) +
+                               " at Omega = " + std::to_string(omega));
+    y = s.g;
+    zgetrs_("N", &n, &one, h.data(), &n, ipiv.data(), y.data(), &n, &info, 1);
+    if (info != 0)
+        throw NumericalFailure("IPK = 1 forced response: zgetrs info = " + std::to_string(info));
+    for (const cplx& v : y)
+        if (!std::isfinite(v.real()) || !std::isfinite(v.imag()))
+            throw NumericalFailure("IPK = 1 forced response: the response is not finite");
+    if (!dy) return;
+    dy->assign(d, cplx(0.0, 0.0));
+    for (std::size_t i = 0; i < d; ++i)
+        for (std::size_t j = 0; j < d; ++j)
+            (*dy)[i] += (2.0 * omega * s.rm[i * d + j] + dl[i * d + j]) * y[j];
+    zgetrs_("N", &n, &one, h.data(), &n, ipiv.data(), dy->data(), &n, &info, 1);
+    if (info != 0)
+        throw NumericalFailure("IPK = 1 forced response: zgetrs info = " + std::to_string(info));
+}
+
+HeldSpeedSystem held_speed_system(const FlutterInput& in, const FrequencyLoads& loads,
+                                  const std::vector<cplx>& g)
+{
+    HeldSpeedSystem s;
+    s.nblade = in.nblade;
+    s.nmode = in.nmode;
+    FlutterInput still = in;
+    still.cm.clear();
+    still.qaero.clear();
+    s.rm = assemble_z(still);
+    s.load = series_times(in.abar, loads.aload);
+    s.g = g;
+    return s;
+}
+
+std::vector<cplx> held_speed_poles(const HeldSpeedSystem& s, double lo, double hi)
+{
+    const std::size_t d = s.g.size();
+    std::vector<double> at(anchors);
+    for (int i = 0; i < anchors; ++i)
+        at[i] = 0.5 * (lo + hi) - 0.5 * (hi - lo) * std::cos(pi * (i + 0.5) / anchors);
+    std::vector<cplx> poles, l, values, vectors;
+    for (int i = 0; i < anchors; ++i) {
+        series_at(s.load, at[i], l);
+        std::vector<cplx> z(d * d);
+        for (std::size_t e = 0; e < z.size(); ++e) z[e] = s.rm[e] + l[e] / (at[i] * at[i]);
+        complex_eigen(static_cast<int>(d), z, false, values, vectors);
+        const double from = i == 0 ? -1e300 : 0.5 * (at[i - 1] + at[i]);
+        const double to = i + 1 == anchors ? 1e300 : 0.5 * (at[i] + at[i + 1]);
+        for (const cplx& v : values) {
+            const cplx p = std::sqrt(1.0 / v);
+            const double w = std::fabs(p.real());
+            if (w >= from && w < to) poles.push_back(cplx(w, std::fabs(p.imag())));
+        }
+    }
+    return poles;
+}
+
+std::vector<BladePeak> held_speed_peaks(const HeldSpeedSystem& s, double lo, double hi)
+{
+    std::vector<double> x;
+    for (int i = 0; i <= 24; ++i) x.push_back(lo + (hi - lo) * i / 24.0);
+    for (const cplx& p : held_speed_poles(s, lo, hi))
+        for (double v : {p.real() - p.imag(), p.real(), p.real() + p.imag()})
+            if (v > lo && v < hi) x.push_back(v);
+    std::sort(x.begin(), x.end());
+    x.erase(std::unique(x.begin(), x.end()), x.end());
+    const std::size_t nx = x.size();
+    const int nb = s.nblade, nm = s.nmode;
+    std::vector<double> amp2(nx * nb, 0.0);
+    std::vector<cplx> y;
+    for (std::size_t i = 0; i < nx; ++i) {
+        held_speed_solve(s, x[i], y);
+        for (int m = 0; m < nm; ++m)
+            for (int k = 0; k < nb; ++k) amp2[i * nb + k] += std::norm(y[m * nb + k]);
+    }
+    return located_peaks(x, amp2, nb, [&s, nb, nm](int k, double w, double& a2, double& slope) {
+        std::vector<cplx> yy, dy;
+        held_speed_solve(s, w, yy, &dy);
+        a2 = slope = 0.0;
+        for (int m = 0; m < nm; ++m) {
+            const cplx v = yy[m * nb + k];
+            a2 += std::norm(v);
+            slope += 2.0 * (std::conj(v) * dy[m * nb + k]).real();
+        }
+    });
+}
+
+}  // namespace mistflut

@@ -1,0 +1,101 @@
+// The forced response with the flow speed held (IPK = 1; docs/theory.md §8.3).
+// At a frequency ratio Omega the loads take Smith's coefficients at lam =
+// Omega lam0 (IBLADE = 3: every strip's at Omega lam_j0) while the speed stays
+// U/c = w0/lam0, so the dynamic matrix of the rotor is
+//     H(Omega) = I - Omega^2 abar Mbar - abar Aload(Omega),
+//     Aload(Omega) = (mu/lam0^2) Abar(Omega lam0),
+// equal to the report form's I - Omega^2 Z at Omega = 1. Aload is interpolated
+// in Omega (Chebyshev series on nested Lobatto nodes, doubled until the error
+// measured at the next level's nodes is at most held_speed_tolerance of the
+// largest load) and the response is a direct solve H y = abar f at every
+// frequency (LU, zgetrf/zgetrs).
+#pragma once
+
+#include "analysis.hpp"
+#include "deck.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace mistflut {
+
+struct BladePeak;
+
+// Relative interpolation error aimed at, and the most Lobatto intervals.
+constexpr double held_speed_tolerance = 1e-6;
+constexpr int held_speed_max_intervals = 64;
+
+// A Chebyshev series of vectors on the panel [lo, hi]: v(Omega) = sum_j
+// coef[j] T_j(2 s - 1), Omega = lo + (hi - lo) sin^2(pi s / 2) (a square-root
+// branch point at an end is analytic in s); panels side by side.
+struct ChebyshevSeries {
+    double lo = 0.0, hi = 0.0;
+    std::vector<std::vector<cplx>> coef;
+};
+struct PiecewiseSeries {
+    std::vector<ChebyshevSeries> panels;  // ascending, adjoining
+    double lo() const { return panels.front().lo; }
+    double hi() const { return panels.back().hi; }
+};
+
+// The series' value at omega and, with slope, its derivative d/dOmega (0 at a
+// panel's end, where an acoustic resonance makes it infinite).
+void series_at(const PiecewiseSeries& s, double omega, std::vector<cplx>& value,
+               std::vector<cplx>* slope = nullptr);
+
+// The series of M v_j: every coefficient (size D^2, row-major) times the D x D
+// row-major matrix m from the left (m empty: the identity).
+PiecewiseSeries series_times(const std::vector<cplx>& m, const PiecewiseSeries& s);
+
+// Aload(Omega) of a case computed directly (Smith's coefficients at Omega lam0,
+// IBLADE = 3 every strip's; (MN)^2 row-major, the blades' compliance left out).
+std::vector<cplx> held_speed_loads(const Case& c, double omega, int nthreads = 1);
+
+// The frequency ratios in (lo, hi) at which a phase beta_r crosses an acoustic
+// resonance (Eq. 4, beta+ or beta-) of the cascade (IBLADE = 3: of any strip),
+// located by bisection to 1e-15 relative; ascending.
+std::vector<double> resonance_crossings(const Case& c, double lo, double hi);
+
+// Aload interpolated over [lo, hi], one panel between consecutive resonance
+// crossings: the evaluated frequency ratios and the largest error measured at
+// a panel's last check nodes relative to that panel's largest |entry|.
+struct FrequencyLoads {
+    PiecewiseSeries aload;
+    std::vector<double> nodes;  // ascending
+    std::vector<double> crossings;
+    double bound = 0.0;
+    bool converged = true;  // bound <= held_speed_tolerance
+};
+FrequencyLoads interpolate_loads(const Case& c, double lo, double hi, int nthreads = 1);
+
+// One rotor's held-speed system (nblade = 1: the tuned travelling wave).
+struct HeldSpeedSystem {
+    int nblade = 0, nmode = 1;
+    std::vector<cplx> rm;  // abar Mbar, D x D row-major
+    PiecewiseSeries load;  // abar Aload(Omega)
+    std::vector<cplx> g;   // abar f
+};
+
+// y = H(Omega)^-1 g (size D, mode-major) and, with dy, dy/dOmega =
+// H^-1 (2 Omega abar Mbar + d(abar Aload)/dOmega) y. Throws NumericalFailure on
+// zgetrf/zgetrs info != 0 or a non-finite response.
+void held_speed_solve(const HeldSpeedSystem& s, double omega, std::vector<cplx>& y,
+                      std::vector<cplx>* dy = nullptr);
+
+// The system of a flutter input's rotor: rm = abar Mbar, load = abar Aload, g.
+HeldSpeedSystem held_speed_system(const FlutterInput& in, const FrequencyLoads& loads,
+                                  const std::vector<cplx>& g);
+
+// The poles' estimates in [lo, hi]: frozen loads at 7 anchors (Chebyshev
+// points of the band), Z_a = abar (Mbar + Aload(a)/a^2), each anchor's poles
+// Omega = sqrt(1/lambda) kept in its own cell (nearer to it than to any other
+// anchor). Re Omega and |Im Omega|.
+std::vector<cplx> held_speed_poles(const HeldSpeedSystem& s, double lo, double hi);
+
+// Every blade's largest amplitude in [lo, hi], located as rotor_peaks does
+// (samples at the estimated poles, their half-power points and 25 uniform
+// points; each local maximum within sqrt 2 of the largest refined by the slope's
+// sign change or golden section), with direct solves.
+std::vector<BladePeak> held_speed_peaks(const HeldSpeedSystem& s, double lo, double hi);
+
+}  // namespace mistflut

@@ -1,0 +1,343 @@
+// Tests of the held-speed forced response, IPK = 1 (src/forced_pk.cpp and its
+// use in src/forced_rotor.cpp; docs/theory.md §8.3). Smith's theory (IAERO =
+// 1, the only aerodynamics IPK = 1 takes) on TP125's cascade with few blades.
+// The expected values come from second routes written here: Smith's
+// coefficients computed directly at the frequency, a dynamic matrix and
+// circulant assembled and solved in the test, the travelling wave's scalar
+// response maximised by golden section, the report form (IPK = 0) on a narrow
+// band, and the IBLADE = 1 deck for a one-strip, one-mode IBLADE = 3 blade.
+#include "forced_study.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+using namespace mistflut;
+
+namespace {
+
+const char* const tp125 =
+    " SOVERC = 0.8134, STAGGR = 29.75, MACH = 0.795, RFREQ = 1.79, ETA = 0.44, AMU = 0.76,";
+
+Case one_case(const std::string& text)
+{
+    const std::vector<Case> cases = read_deck(text, "test.nml", 1);
+    EXPECT_EQ(cases.size(), 1u);
+    return cases.at(0);
+}
+
+// Six mistuned torsion blades, IPK = 1, forced by engine order 2.
+Case torsion_case(const std::string& extra = "")
+{
+    std::ostringstream g;
+    g.precision(17);
+    for (int k = 1; k <= 6; ++k)
+        g << " GAMMA(" << k << ") = " << 0.03 * std::sin(2.1 * k) << ", DPI(" << k
+          << ") = " << 0.004 + 0.0003 * k << ",";
+    return one_case("PK\n&CASE NBLADE = 6, FREF = 1000.," + std::string(tp125) + g.str() +
+                    " IPK = 1, IFORCE = 1, EO = 2, FEXCA = (0.8,0.3)," + extra + " /\n");
+}
+
+// The load circulant (mu/lam0^2) E C E^-1 at Omega from Smith's coefficients
+// computed here at lam = Omega lam0 (h[m] = (1/N) sum_r C_M,r exp(i m beta_r)).
+std::vector<cplx> exact_loads(const Case& c, double omega)
+{
+    Case s = c;
+    s.rfreq = omega * c.rfreq;
+    const std::vector<PhaseResult> ph = case_phases(s);
+    const int n = c.nblade;
+    std::vector<cplx> h(n), a(static_cast<std::size_t>(n) * n);
+    for (int m = 0; m < n; ++m)
+        for (int r = 1; r <= n; ++r)
+            h[m] += ph[r - 1].cm * std::exp(cplx(0.0, m * 2.0 * pi * r / n)) / double(n);
+    for (int k = 0; k < n; ++k)
+        for (int l = 0; l < n; ++l)
+            a[k * n + l] = c.amu / (c.rfreq * c.rfreq) * h[((k - l) % n + n) % n];
+    return a;
+}
+
+// Gaussian elimination with partial pivoting (row-major), several right sides.
+std::vector<cplx> solve(int n, std::vector<cplx> a, std::vector<cplx> b, int nrhs = 1)
+{
+    for (int c = 0; c < n; ++c) {
+        int p = c;
+        for (int i = c + 1; i < n; ++i)
+            if (std::abs(a[i * n + c]) > std::abs(a[p * n + c])) p = i;
+        for (int j = 0; j < n; ++j) std::swap(a[c * n + j], a[p * n + j]);
+        for (int q = 0; q < nrhs; ++q) std::swap(b[c * nrhs + q], b[p * nrhs + q]);
+        for (int i = c + 1; i < n; ++i) {
+            const cplx f = a[i * n + c] / a[c * n + c];
+            for (int j = c; j < n; ++j) a[i * n + j] -= f * a[c * n + j];
+            for (int q = 0; q < nrhs; ++q) b[i * nrhs + q] -= f * b[c * nrhs + q];
+        }
+    }
+    for (int i = n - 1; i >= 0; --i)
+        for (int q = 0; q < nrhs; ++q) {
+            cplx s = b[i * nrhs + q];
+            for (int j = i + 1; j < n; ++j) s -= a[i * n + j] * b[j * nrhs + q];
+            b[i * nrhs + q] = s / a[i * n + i];
+        }
+    return b;
+}
+
+double frobenius(const std::vector<cplx>& a)
+{
+    double s = 0.0;
+    for (const cplx& x : a) s += std::norm(x);
+    return std::sqrt(s);
+}
+
+double largest(const std::vector<cplx>& a)
+{
+    double s = 0.0;
+    for (const cplx& x : a) s = std::max(s, std::abs(x));
+    return s;
+}
+
+// H = I - Omega^2 diag(a J) - diag(a) Aload of the torsion rotor (IMECH = 0).
+std::vector<cplx> dynamic_matrix(const Case& c, const std::vector<cplx>& loads, double omega)
+{
+    const int n = c.nblade;
+    const std::vector<cplx> a = blade_compliance_diagonal(c, c.gamma, 1.0);
+    std::vector<cplx> h(static_cast<std::size_t>(n) * n);
+    for (int k = 0; k < n; ++k)
+        for (int l = 0; l < n; ++l)
+            h[k * n + l] = (k == l ? 1.0 - omega * omega * a[k] * c.jrat[k] : 0.0) -
+                a[k] * loads[k * n + l];
+    return h;
+}
+
+// ||H^-1||_F by solving H X = I.
+double inverse_norm(int n, const std::vector<cplx>& h)
+{
+    std::vector<cplx> eye(static_cast<std::size_t>(n) * n, cplx(0.0, 0.0));
+    for (int k = 0; k < n; ++k) eye[k * n + k] = 1.0;
+    return frobenius(solve(n, h, eye, n));
+}
+
+// The report form's analysis of a case (its phases at RFREQ, its support):
+// what the forced response takes from the flutter run; the p-k modes of a
+// nearly tuned six-blade row at this cascade need not settle (a phase at a
+// resonance crossing), and the forced response does not use them.
+CaseResult report_base(Case c)
+{
+    c.ipk = 0;
+    return analyse_case(c);
+}
+
+}  // namespace
+
+// (1) The interpolated loads at random frequencies of the domain equal Smith's
+// computed directly there within the stated bound: the bound is level n's
+// error at level 2n's new nodes and the series kept is level 2n's, which for
+// a function analytic on each panel (in the panel's s) is the smaller one.
+// IBLADE = 1 (the report's cascade, several resonance crossings in a +-10 %
+// band) and IBLADE = 3 (two strips, two modes).
+TEST(ForcedPk, InterpolatedLoadsWithinTheStatedBound)
+{
+    const Case c = torsion_case();
+    const FrequencyLoads l = interpolate_loads(c, 0.9, 1.1);
+    EXPECT_FALSE(l.crossings.empty());  // the test covers panels at resonance crossings
+    EXPECT_EQ(l.aload.panels.size(), l.crossings.size() + 1);
+    std::mt19937_64 gen(11);
+    std::uniform_real_distribution<double> u(0.9, 1.1);
+    std::vector<cplx> v;
+    for (int i = 0; i < 8; ++i) {
+        const double w = u(gen);
+        const std::vector<cplx> exact = exact_loads(c, w);
+        series_at(l.aload, w, v);
+        double err = 0.0;
+        for (std::size_t e = 0; e < v.size(); ++e) err = std::max(err, std::abs(v[e] - exact[e]));
+        EXPECT_LE(err / largest(exact), std::max(l.bound, 1e-13)) << "Omega " << w;
+    }
+    const Case s = one_case(
+        "S\n&CASE NBLADE = 4, FREF = 1000., IBLADE = 3, NSTRIP = 2, NMODE = 2, IPK = 1,"
+        " SDR = 0.5, 0.5, SCHORD = 0.1, 0.1, SRHO = 1.2, 1.2, SSOVERC = 0.6, 0.8134,"
+        " SSTAGGR = 40., 29.75, SMACH = 0.6, 0.795, SRFREQ = 2.2, 1.79, SETA = 0.44, 0.44,"
+        " FMODE = 600., 1000., GMASS = 0.03, 7.E-5, QMODE(1:2,1) = 0.2, 0.8,"
+        " AMODE(1:2,1) = 0.0, 0.01, AMODE(1:2,2) = 0.5, 1.0,"
+        " IFORCE = 1, EO = 1, FEXCM(1) = (0.2,0.), FEXCM(2) = (1.,0.) /\n");
+    const FrequencyLoads ls = interpolate_loads(s, 0.95, 1.05);
+    for (double w : {0.957, 0.991, 1.033}) {
+        const std::vector<cplx> exact = held_speed_loads(s, w);
+        series_at(ls.aload, w, v);
+        double err = 0.0;
+        for (std::size_t e = 0; e < v.size(); ++e) err = std::max(err, std::abs(v[e] - exact[e]));
+        EXPECT_LE(err / largest(exact), std::max(ls.bound, 1e-13)) << "Omega " << w;
+    }
+}
+
+// (2) The IPK = 1 response at random band frequencies equals the solve of the
+// dynamic matrix assembled here from coefficients computed exactly at that
+// frequency. The interpolated loads differ entrywise by at most bound *
+// max|Aload|, so ||dH||_F <= max|a| N bound max|Aload| and the responses by
+// ||H^-1||_F ||dH||_F relative (first order), plus 1e-12 for the solves.
+TEST(ForcedPk, ResponseIsTheDirectSolveWithExactCoefficients)
+{
+    const Case c = torsion_case();
+    const CaseResult base = analyse_case(c);
+    const ForcedResult fr = forced_response(c, base);
+    ASSERT_TRUE(fr.loads);
+    ASSERT_TRUE(fr.rotor.held);
+    const int n = c.nblade;
+    const std::vector<cplx> a = blade_compliance_diagonal(c, c.gamma, 1.0);
+    std::vector<cplx> g(n);
+    for (int k = 1; k <= n; ++k)
+        g[k - 1] = a[k - 1] * std::exp(cplx(0.0, 2.0 * pi * k * c.eo / n)) * c.fexca;
+    std::mt19937_64 gen(5);
+    std::uniform_real_distribution<double> u(fr.band.lo, fr.band.hi);
+    for (int i = 0; i < 6; ++i) {
+        const double w = u(gen);
+        const std::vector<cplx> loads = exact_loads(c, w);
+        const std::vector<cplx> h = dynamic_matrix(c, loads, w);
+        const std::vector<cplx> y = solve(n, h, g);
+        const double tol = inverse_norm(n, h) * largest(a) * n * fr.loads->bound * largest(loads) +
+            1e-12;
+        for (int k = 0; k < n; ++k) {
+            const cplx got = blade_response(fr.rotor, k, w)[0];
+            EXPECT_LE(std::abs(got - y[k]) / frobenius(y), tol) << "Omega " << w << " blade " << k;
+        }
+    }
+}
+
+// (3) A tuned rotor with IPK = 1: AF = 1 (every blade's peak is the wave's),
+// and the tuned peak is the maximum over Omega of the excited wave's scalar
+// response y = a f / (1 - Omega^2 a - a (mu/lam0^2) C_M(beta_EO; Omega lam0)),
+// C_M computed directly at each Omega, found here by a scan and golden section.
+// Tolerance: the interpolated C_M differs by at most bound max|Aload| N (the
+// circulant's eigenvalue is a sum of N entries), moving the peak amplitude by
+// that times |a| |y| / |1 - ...| at the peak, doubled; the golden section's
+// own 1e-10 in Omega costs nothing at a maximum (quadratic).
+TEST(ForcedPk, TunedPeakIsTheWavesScalarMaximum)
+{
+    Case c = torsion_case();
+    c = tuned_case(c);
+    const CaseResult base = report_base(c);
+    const ForcedResult fr = forced_response(c, base);
+    EXPECT_NEAR(fr.amp.af, 1.0, 1e-8);
+    const cplx a = blade_compliance_diagonal(c, c.gamma, 1.0)[0];
+    const int r = c.eo == 0 ? c.nblade : c.eo;
+    auto wave = [&](double w) {
+        Case s = c;
+        s.rfreq = w * c.rfreq;
+        const cplx cm = case_phases(s)[r - 1].cm;
+        return std::abs(a * c.fexca / (1.0 - w * w * a - a * c.amu / (c.rfreq * c.rfreq) * cm));
+    };
+    const double lo = fr.tuned.band.lo, hi = fr.tuned.band.hi;
+    int best = 0;
+    std::vector<double> f(201);
+    for (int i = 0; i <= 200; ++i) {
+        f[i] = wave(lo + (hi - lo) * i / 200.0);
+        if (f[i] > f[best]) best = i;
+    }
+    double x0 = lo + (hi - lo) * std::max(best - 1, 0) / 200.0;
+    double x3 = lo + (hi - lo) * std::min(best + 1, 200) / 200.0;
+    const double gr = 0.5 * (std::sqrt(5.0) - 1.0);
+    double x1 = x3 - gr * (x3 - x0), x2 = x0 + gr * (x3 - x0), f1 = wave(x1), f2 = wave(x2);
+    while (x3 - x0 > 1e-10) {
+        if (f1 >= f2) {
+            x3 = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = x3 - gr * (x3 - x0);
+            f1 = wave(x1);
+        } else {
+            x0 = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = x0 + gr * (x3 - x0);
+            f2 = wave(x2);
+        }
+    }
+    const double peak = std::max(f1, f2), at = f1 >= f2 ? x1 : x2;
+    const double tol = 2.0 * std::abs(a) * c.nblade * fr.loads->bound *
+            largest(exact_loads(c, at)) * peak / std::abs(a * c.fexca) +
+        1e-9;
+    EXPECT_LE(std::fabs(fr.tuned.peak.amp - peak) / peak, tol);
+    EXPECT_NEAR(fr.tuned.peak.omega, at, 1e-4 * at);  // a flat maximum: sqrt of the amplitude's
+}
+
+// (4) A narrow band about the datum frequency (blades within +-0.6 %) at Mach
+// 0.5 (no resonance crossing near): the two forms differ by dH = a (Aload(Omega)
+// - Omega^2 Aload(1)), of order |Omega - 1| |dAload/dOmega - 2 Aload|, so the
+// response at a peak changes by |H^-1 dH y| / |y| to first order (computed
+// here at the deck's and the tuned peak): the peaks agree to twice that, AF
+// (a ratio of two peaks) to four times, and the order is small (< 0.1).
+TEST(ForcedPk, NarrowBandAgreesWithTheReportForm)
+{
+    std::ostringstream g;
+    g.precision(17);
+    for (int k = 1; k <= 6; ++k) g << " GAMMA(" << k << ") = " << 0.006 * std::sin(2.1 * k) << ",";
+    const std::string deck =
+        "PK\n&CASE NBLADE = 6, FREF = 1000., SOVERC = 0.8134, STAGGR = 29.75,"
+        " MACH = 0.5, RFREQ = 1.79, ETA = 0.44, AMU = 0.76," +
+        g.str() + " DPI = 6*0.004, IFORCE = 1, EO = 2, FRFROM = 985., FRTO = 1015.,";
+    const Case held = one_case(deck + " IPK = 1 /\n"), report = one_case(deck + " /\n");
+    const ForcedResult h = forced_response(held, report_base(held));
+    const ForcedResult r = forced_response(report, report_base(report));
+    const int n = held.nblade;
+    const std::vector<cplx> comp = blade_compliance_diagonal(held, held.gamma, 1.0);
+    std::vector<cplx> force(n);
+    for (int k = 1; k <= n; ++k)
+        force[k - 1] = comp[k - 1] * std::exp(cplx(0.0, 2.0 * pi * k * held.eo / n)) * held.fexca;
+    double order = 0.0;
+    for (double w : {h.amp.freq_hz / 1000.0, h.tuned.peak.omega}) {
+        const std::vector<cplx> aw = exact_loads(held, w), a1 = exact_loads(held, 1.0);
+        const std::vector<cplx> hm = dynamic_matrix(held, aw, w);
+        const std::vector<cplx> y = solve(n, hm, force);
+        std::vector<cplx> dy(n);  // dH y, then H^-1 dH y: the first-order change
+        for (int k = 0; k < n; ++k)
+            for (int l = 0; l < n; ++l)
+                dy[k] += comp[k] * (aw[k * n + l] - w * w * a1[k * n + l]) * y[l];
+        order = std::max(order, frobenius(solve(n, hm, dy)) / frobenius(y));
+    }
+    EXPECT_LT(order, 0.1);
+    EXPECT_LE(std::fabs(h.amp.af - r.amp.af) / r.amp.af, 4.0 * order) << order;
+    EXPECT_LE(std::fabs(h.tuned.peak.amp - r.tuned.peak.amp) / r.tuned.peak.amp, 2.0 * order);
+}
+
+// (5) IBLADE = 3 with one strip of the reference cascade and one pure twist
+// mode is the IBLADE = 1 rotor (docs/theory.md §8.2), with IPK = 1 as well:
+// the deck's peaks, the tuned peak, AF and every Monte Carlo sample agree to
+// the interpolation (both interpolate the same function on the same nodes:
+// to 1e-9 relative, rounding in the two assemblies times the conditioning),
+// and the worst-case search (IWORST = 1) finds the same factor.
+TEST(ForcedPk, OneStripTwistModeIsTheTorsionBladeWithHeldSpeed)
+{
+    std::ostringstream g1, g3;
+    g1.precision(17);
+    g3.precision(17);
+    for (int k = 1; k <= 6; ++k) {
+        const double gamma = 0.02 * std::sin(2.1 * k), dpi = 0.004 + 0.0002 * k;
+        g1 << " GAMMA(" << k << ") = " << gamma << ", DPI(" << k << ") = " << dpi << ",";
+        g3 << " GAMMAM(" << k << ",1) = " << gamma << ", DPIM(" << k << ",1) = " << dpi << ",";
+    }
+    const std::string forced =
+        " IPK = 1, IFORCE = 1, EO = 2, NMC = 3, SIGMAF = 0.01, ISEED = 3, IWORST = 1,";
+    const Case torsion = one_case("T\n&CASE NBLADE = 6, FREF = 1000.," + std::string(tp125) +
+                                  g1.str() + forced + " FEXCA = (0.8,0.3) /\n");
+    std::ostringstream strip;
+    strip.precision(17);
+    strip << "S\n&CASE NBLADE = 6, FREF = 1000., IBLADE = 3, NSTRIP = 1, NMODE = 1,"
+          << " FMODE = 1000., GMASS = 1., AMODE(1,1) = 1., SDR = 1., SCHORD = 1., SRHO = "
+          << 0.76 / pi
+          << ", SSOVERC = 0.8134, SSTAGGR = 29.75, SMACH = 0.795, SRFREQ = 1.79, SETA = 0.44,"
+          << g3.str() << forced << " FEXCM(1) = (0.8,0.3) /\n";
+    const Case s = one_case(strip.str());
+    const ForcedStudy a = forced_study(s, analyse_case(s), 1);
+    const ForcedStudy b = forced_study(torsion, analyse_case(torsion), 2);
+    auto rel = [](double x, double y) { return std::fabs(x - y) / std::fabs(y); };
+    for (std::size_t k = 0; k < b.deck.peaks.size(); ++k) {
+        EXPECT_LT(rel(a.deck.peaks[k].amp, b.deck.peaks[k].amp), 1e-9) << "blade " << k + 1;
+        EXPECT_LT(rel(a.deck.peaks[k].omega, b.deck.peaks[k].omega), 1e-9) << "blade " << k + 1;
+    }
+    EXPECT_LT(rel(a.deck.amp.af, b.deck.amp.af), 1e-9);
+    ASSERT_EQ(a.monte_carlo.samples.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i)
+        EXPECT_LT(rel(a.monte_carlo.samples[i].af, b.monte_carlo.samples[i].af), 1e-9);
+    // The same search on the same numbers (to the assemblies' rounding).
+    EXPECT_LT(rel(a.worst.amp.af, b.worst.amp.af), 1e-6);
+}
