@@ -14,7 +14,8 @@ namespace smith_detail {
 // The pivot is the largest |a_ik|^2 (the same choice as the largest modulus, without a hypot
 // per candidate); the eliminations in real arithmetic, the same products and sums as the
 // complex operators (no NaN recovery branch per product: a non-finite pivot stops the solve).
-void lu_solve(std::vector<cplx>& a, int n, std::vector<cplx>& b, int nrhs, double beta)
+MF_SIMD_CLONES void lu_solve(std::vector<cplx>& a, int n, std::vector<cplx>& b, int nrhs,
+                             double beta)
 {
     for (int k = 0; k < n; ++k) {
         int p = k;
@@ -318,7 +319,8 @@ inline void tabulated_columns(const std::vector<cplx>* const coef[3], const doub
 
 // The kernel's part of every row from the table: eight columns at a time (the table's k rows
 // are read once per eight columns, one cache line), then four, then one.
-void kernel_rows_tabulated(const KernelFit& kf, const LevelTable& t, cplx* a, int lda)
+MF_SIMD_CLONES void kernel_rows_tabulated(const KernelFit& kf, const LevelTable& t, cplx* a,
+                                          int lda)
 {
     const int N = t.N;
     const std::vector<cplx>* const coef[3] = {&kf.logc.c, &kf.reg[0].c, &kf.reg[1].c};

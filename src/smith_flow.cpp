@@ -152,14 +152,6 @@ void explicit_modes(Flow& f)
     for (int n = -(f.n1 - 1); n <= f.n1 - 1; ++n) f.modes.push_back(explicit_mode(f, n, at_limit));
 }
 
-// a b as the complex operator computes it for finite operands, without its NaN-recovery call
-// (the compiler emits a library call for these products otherwise).
-inline cplx times(cplx a, cplx b)
-{
-    return cplx(a.real() * b.real() - a.imag() * b.imag(),
-                a.real() * b.imag() + a.imag() * b.real());
-}
-
 // f.ta, f.te, f.fy for tail direction sigma (si = 0: +, 1: -): the Taylor coefficients of the
 // amplitudes and of eps from a Cauchy contour of radius 1/(h n1), then the weights F_j(y).
 void tail_coefficients(Flow& f, int si)

@@ -190,8 +190,8 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
             phase[c + k] = std::polar(1.0, (rate0 + k * rate1) * x);
             phase[c - k] = std::polar(1.0, (rate0 - k * rate1) * x);
         } else {
-            phase[c + k] = phase[c + k - 1] * step;
-            phase[c - k] = phase[c - k + 1] * back;
+            phase[c + k] = times(phase[c + k - 1], step);
+            phase[c - k] = times(phase[c - k + 1], back);
         }
     }
 }
@@ -225,7 +225,7 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
         }
         const cplx z = m.iax[side] * x;
         if (m.gam.imag() == 0.0)
-            sum += m.amp[side] * (std::exp(z.real()) * phase[i]);
+            sum += times(m.amp[side], std::exp(z.real()) * phase[i]);
         else
             sum += m.amp[side] * std::polar(std::exp(z.real()), z.imag());
     }
@@ -250,11 +250,11 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
         // sum_{N >= n1} q^N G_N(x) directly, and the log|x| part of the Li_j (also where
         // the expansion would need a 2 pi i shift, a slow path, while |q| < kShiftedDirectQ)
         cplx qn = q;
-        for (int N = 1; N < f.n1; ++N) qn *= q;
+        for (int N = 1; N < f.n1; ++N) qn = times(qn, q);
         for (size_t N = size_t(f.n1); N < G.count(); ++N) {
-            acc += qn * G(N, x);
+            acc += times(qn, G(N, x));
             if (std::norm(qn) < kDirectStop) break;
-            qn *= q;
+            qn = times(qn, q);
         }
         if (!*log_kept) acc -= lacc * std::log(std::abs(x));
     } else if (f.n1 <= kDoubleTail && !shifted) {
@@ -262,8 +262,8 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
         acc = poly_at(f.zpoly[side][si], x);
         cplx qn = q;
         for (int N = 1; N < f.n1; ++N) {
-            acc -= qn * G(size_t(N), x);
-            qn *= q;
+            acc -= times(qn, G(size_t(N), x));
+            qn = times(qn, q);
         }
         *pole = -1.0 / wraw;
         *log_kept = false;
@@ -318,9 +318,9 @@ cplx kernel_regular_fixed(const Flow& f, double x, cplx* logc_out)
         // e^{i psi}, psi = phi x + u* zeta_s, as the square of e^{i psi/2}
         const cplx psi = f.phi * x + f.ustar * zeta_s;
         const cplx ehalf = std::exp(0.5 * kI * psi);
-        const cplx epsi = ehalf * ehalf;
-        sum += epsi * acc / f.s;
-        if (!log_kept) logc += epsi * lacc / f.s;
+        const cplx epsi = times(ehalf, ehalf);
+        sum += times(epsi, acc) / f.s;
+        if (!log_kept) logc += times(epsi, lacc) / f.s;
         if (pole != 0.0) {
             // (1/s) e^{i psi} F0 (-1/w) = p/x e^{i psi}, p = -(1/s) F0 x/w (constant)
             const cplx p = f.ta[side][si][0] * pole * x / f.s;

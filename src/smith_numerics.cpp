@@ -106,7 +106,7 @@ FitLevel::FitLevel(int n_) : n(n_), tab(quarter_cosines(n_)), mat(size_t(n_) * n
         for (int k = 0; k < n; ++k) mat[size_t(m) * n + k] = tab[size_t(m) * (2 * k + 1) % (4 * n)];
 }
 
-void FitLevel::transform(const cplx* v, cplx* c) const
+MF_SIMD_CLONES void FitLevel::transform(const cplx* v, cplx* c) const
 {
     for (int m = 0; m < n; ++m) {
         const double* row = &mat[size_t(m) * n];

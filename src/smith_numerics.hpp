@@ -12,6 +12,16 @@
 
 #include "constants.hpp"
 
+// The hot loops of the routine (table rows, transforms, LU eliminations) are also compiled for
+// AVX2 and chosen at run time (GCC function multiversioning on x86-64 Linux): the same IEEE
+// products and sums in the same order, only more of them per instruction (no FMA: the build's
+// -ffp-contract=off holds in both clones), so the bits do not depend on the clone taken.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define MF_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define MF_SIMD_CLONES
+#endif
+
 namespace mistflut {
 namespace smith_detail {
 
@@ -40,6 +50,14 @@ GaussRule gauss_legendre(int n);
 // 768 points integrate the 729-coefficient fits against 512 basis terms.
 constexpr int kMaxGauss = 768;
 const GaussRule& gauss_cached(int n);
+
+// a b as the complex operator computes it for finite operands, without its NaN-recovery branch
+// and library call (the same two products and sum per part, in the same order: the same bits).
+inline std::complex<double> times(std::complex<double> a, std::complex<double> b)
+{
+    return std::complex<double>(a.real() * b.real() - a.imag() * b.imag(),
+                                a.real() * b.imag() + a.imag() * b.real());
+}
 
 // sum_{k<n} c_k x^k, by four interleaved Horner chains in x^4 (sum_r x^r P_r(x^4)): a quarter
 // of the latency of one chain (0 for n = 0).
