@@ -154,7 +154,7 @@ void explicit_modes(Flow& f)
 
 // f.ta, f.te, f.fy for tail direction sigma (si = 0: +, 1: -): the Taylor coefficients of the
 // amplitudes and of eps from a Cauchy contour of radius 1/(h n1), then the weights F_j(y).
-void tail_coefficients(Flow& f, int si)
+MF_SIMD_CLONES void tail_coefficients(Flow& f, int si)
 {
     const double rho = 1.0 / (f.h * f.n1);
     const ContourTable& ct = contour_table();
@@ -325,6 +325,21 @@ struct ExpansionBounds {
     return b;
 }
 
+// zeta(j - k), j <= kTailOrder, k <= kLiTerms, as rows in k (zeta(1) is 0 in the table).
+struct ZetaRows {
+    double z[kTailOrder + 1][kLiTerms + 1];
+    ZetaRows()
+    {
+        for (int j = 0; j <= kTailOrder; ++j)
+            for (int k = 0; k <= kLiTerms; ++k) z[j][k] = zeta()(j - k);
+    }
+};
+const ZetaRows& zeta_rows()
+{
+    static const ZetaRows t;
+    return t;
+}
+
 // zpoly: Li_j(e^w) = sum_{k != j-1} zeta(j-k) w^k/k! + w^{j-1}/(j-1)! (H_{j-1} - lgc - log|x|),
 // lgc = log(-w/|x|), weighted by F_j h^-j and summed over j; the pole -1/w of Li_0 and the
 // log|x| part are left out (kernel_regular adds them). Z_{d+k} = C_d[k] wc^k/k! with
@@ -334,7 +349,6 @@ struct ExpansionBounds {
                                                         std::vector<cplx>& Z)
 {
     const int J = f.jt;
-    const KernelZeta& z = zeta();
     const cplx lgc = std::log(-t.wc * t.sg);
     double zr[kLiTerms + kTailOrder + 1] = {}, zi[kLiTerms + kTailOrder + 1] = {};
     double pr[kTailOrder + 1][kTailOrder + 1], pim[kTailOrder + 1][kTailOrder + 1];
@@ -347,22 +361,26 @@ struct ExpansionBounds {
         hj /= f.h;
     }
     const ExpansionBounds b = expansion_bounds(f, t, pr, pim);
-    for (int d = 0; d <= J; ++d)
+    // C_d[k] for every k at once (the k loop contiguous), each a sum over j ascending as the
+    // sum for one k alone; the terms at the negative even integers are exact zeros
+    const ZetaRows& zt = zeta_rows();
+    for (int d = 0; d <= J; ++d) {
+        double cr[kLiTerms + 1] = {}, ci[kLiTerms + 1] = {};
+        for (int j = d; j <= J; ++j) {
+            const double a = pr[j][d], c = pim[j][d];
+            const double* zj = zt.z[j];
+            for (int k = 0; k <= kLiTerms; ++k) {
+                cr[k] += a * zj[k];
+                ci[k] += c * zj[k];
+            }
+        }
         for (int k = 0; k <= kLiTerms; ++k) {
             if (b.pmax[d] * b.wb[k] < kDropBelow * b.tmax) continue;
-            // zeta(1) (k = j - 1) is 0 in the table; beyond k = J + 1 only every other
-            // j (zeta vanishes at the negative even integers)
-            double cr = 0.0, ci = 0.0;
-            const int step = k > J + 1 ? 2 : 1;
-            for (int j = step == 2 && (k - d) % 2 == 0 ? d + 1 : d; j <= J; j += step) {
-                const double zz = z(j - k);
-                cr += pr[j][d] * zz;
-                ci += pim[j][d] * zz;
-            }
-            const cplx term = cplx(cr, ci) * t.wk[k];
+            const cplx term = cplx(cr[k], ci[k]) * t.wk[k];
             zr[d + k] += term.real();
             zi[d + k] += term.imag();
         }
+    }
     double harm = 0.0;
     for (int j = 1; j <= J; ++j) {
         if (j >= 2) harm += 1.0 / (j - 1);
@@ -379,7 +397,7 @@ struct ExpansionBounds {
 
 // Flow::wc, yc, lpoly, gpoly, zpoly from the tail weights fy. On side 0 (x > 0)
 // w = i sigma h t - h y, on side 1 (x < 0) |x| = -x, both linear in x.
-void tail_polynomials(Flow& f)
+MF_SIMD_CLONES void tail_polynomials(Flow& f)
 {
     TailInX t;
     for (int side = 0; side < 2; ++side) {

@@ -300,7 +300,7 @@ cplx log_coefficient(const Flow& f, double x)
 
 // kernel_regular for a fixed keep_direct_log (the common case compiles without the flag).
 template <bool Keep>
-cplx kernel_regular_fixed(const Flow& f, double x, cplx* logc_out)
+[[gnu::always_inline]] inline cplx kernel_regular_fixed(const Flow& f, double x, cplx* logc_out)
 {
     const int side = x > 0.0 ? 0 : 1;
     const double t = f.sx * x / f.a2, y = f.cx * f.bm * std::abs(x) / f.a2;
@@ -340,7 +340,7 @@ cplx kernel_regular_fixed(const Flow& f, double x, cplx* logc_out)
     return sum;
 }
 
-cplx kernel_regular(const Flow& f, double x, cplx* logc_out, bool keep_direct_log)
+MF_SIMD_CLONES cplx kernel_regular(const Flow& f, double x, cplx* logc_out, bool keep_direct_log)
 {
     return keep_direct_log ? kernel_regular_fixed<true>(f, x, logc_out)
                            : kernel_regular_fixed<false>(f, x, logc_out);

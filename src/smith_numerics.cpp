@@ -127,27 +127,29 @@ const FitLevel& fit_level(int l)
     return fine;
 }
 
+// Both compare squared moduli (x^2 + y^2, no hypot per coefficient): |a| <= t |b| as
+// |a|^2 <= t^2 |b|^2, the same test up to the last bit of the moduli.
 bool resolved(const ChebSeries& s, double tol)
 {
     const size_t n = s.c.size(), q = std::max<size_t>(3, n / 6);
     double big = 0.0, prev = 0.0, tail = 0.0;
     for (size_t k = 0; k < n; ++k) {
-        const double a = std::abs(s.c[k]);
+        const double a = std::norm(s.c[k]);
         big = std::max(big, a);
         if (k + q >= n)
             tail = std::max(tail, a);
         else if (k + 2 * q >= n)
             prev = std::max(prev, a);
     }
-    return tail <= tol * big || (tail <= 1e-10 * big && tail >= 0.3 * prev);
+    return tail <= tol * tol * big || (tail <= 1e-20 * big && tail >= 0.09 * prev);
 }
 
 void chop(ChebSeries& s, double tol)
 {
     double big = 0.0;
-    for (const cplx& z : s.c) big = std::max(big, std::abs(z));
+    for (const cplx& z : s.c) big = std::max(big, std::norm(z));
     size_t n = s.c.size();
-    while (n > 2 && std::abs(s.c[n - 1]) <= tol * big) --n;
+    while (n > 2 && std::norm(s.c[n - 1]) <= tol * tol * big) --n;
     s.c.resize(n);
 }
 
