@@ -129,7 +129,8 @@ int regular_points(int nr, int N, double len)
 // The kernel's part of the collocation rows, integrated directly: the Cauchy principal
 // values, P log|x| through the cosine transform and the exact moments, R by Gauss-Legendre on
 // each side of th_i. Row i starts at a[i * lda].
-void kernel_rows_direct(const KernelFit& kf, const LogTransform& lt, int N, cplx* a, int lda)
+MF_SIMD_CLONES void kernel_rows_direct(const KernelFit& kf, const LogTransform& lt, int N, cplx* a,
+                                       int lda)
 {
     const int M = lt.M;
     const int nr = int(std::max(kf.reg[0].c.size(), kf.reg[1].c.size()));
@@ -185,7 +186,7 @@ struct LevelTable {
     std::vector<double> qlog, qreg[2];  // [(i * cap + k) * N + j]
 };
 
-LevelTable build_level_table(int N, int capP, int capR)
+MF_SIMD_CLONES LevelTable build_level_table(int N, int capP, int capR)
 {
     LevelTable t;
     t.N = N;
