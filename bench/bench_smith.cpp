@@ -6,6 +6,11 @@
 // M 0 and M 0.9, lam 1.5: the neighbour's leading edge 0.052 chord off the blade); and, opt-in
 // (--benchmark_filter=DomainGrid), the whole 240-point grid of issue 19 (M 0 to 0.95, s/c 0.3 to
 // 1.2, STAGGR 10 to 70, lam 0.3 to 4, 8 phases each), which counts the points that fail.
+// Figures (callgrind instructions per pass, tables built; docs/theory.md §4.14 Cost, §4.16):
+// Tp125Converged 124.0 M -> 107.0 M (about 8.9 ms at 12 instructions/ns; the issue asks 4 ms),
+// Tp125Legacy/5 115.2 M -> 98.7 M, /4 126.8 M -> 109.6 M, HardHighMach 84.6 M -> 74.8 M,
+// HardTightStagger/0 3.78 G -> 3.74 G (/90: 3.9 s of CPU either way); the coefficients
+// bit-identical.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

@@ -129,8 +129,7 @@ int regular_points(int nr, int N, double len)
 // The kernel's part of the collocation rows, integrated directly: the Cauchy principal
 // values, P log|x| through the cosine transform and the exact moments, R by Gauss-Legendre on
 // each side of th_i. Row i starts at a[i * lda].
-MF_SIMD_CLONES void kernel_rows_direct(const KernelFit& kf, const LogTransform& lt, int N, cplx* a,
-                                       int lda)
+void kernel_rows_direct(const KernelFit& kf, const LogTransform& lt, int N, cplx* a, int lda)
 {
     const int M = lt.M;
     const int nr = int(std::max(kf.reg[0].c.size(), kf.reg[1].c.size()));
@@ -186,7 +185,7 @@ struct LevelTable {
     std::vector<double> qlog, qreg[2];  // [(i * cap + k) * N + j]
 };
 
-MF_SIMD_CLONES LevelTable build_level_table(int N, int capP, int capR)
+LevelTable build_level_table(int N, int capP, int capR)
 {
     LevelTable t;
     t.N = N;
@@ -319,9 +318,9 @@ inline void tabulated_columns(const std::vector<cplx>* const coef[3], const doub
 }
 
 // The kernel's part of every row from the table: eight columns at a time (the table's k rows
-// are read once per eight columns, one cache line), then four, then one.
-MF_SIMD_CLONES void kernel_rows_tabulated(const KernelFit& kf, const LevelTable& t, cplx* a,
-                                          int lda)
+// are read once per eight columns, one cache line), then four, then one. Not an AVX2 clone:
+// with one in this file the directly integrated rows (N > 40) came out 20 % slower.
+void kernel_rows_tabulated(const KernelFit& kf, const LevelTable& t, cplx* a, int lda)
 {
     const int N = t.N;
     const std::vector<cplx>* const coef[3] = {&kf.logc.c, &kf.reg[0].c, &kf.reg[1].c};
