@@ -68,6 +68,16 @@ target_sources(mf_deck PRIVATE src/deck_values.cpp)
 # SIGTERM or SIGINT during a run: the empty output directories it made are removed.
 target_sources(mf_run PRIVATE src/interrupt.cpp)
 
+# The items of a study over the ranks of an MPI job (README "Running on a
+# cluster"); without MISTFLUT_MPI src/distributed.cpp is a one-rank stub.
+option(MISTFLUT_MPI "Build mistflut with MPI (Open MPI): mpirun spreads the studies' items" OFF)
+target_sources(mf_run PRIVATE src/distributed.cpp)
+if(MISTFLUT_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  set_source_files_properties(src/distributed.cpp PROPERTIES COMPILE_DEFINITIONS MISTFLUT_MPI)
+  target_link_libraries(mf_run PUBLIC MPI::MPI_CXX)
+endif()
+
 add_executable(mistflut src/main.cpp)
 target_link_libraries(mistflut PRIVATE mf_run Boost::program_options)
 target_compile_definitions(mistflut PRIVATE MISTFLUT_VERSION="${PROJECT_VERSION}")

@@ -11,6 +11,9 @@ libgtest-dev libbenchmark-dev gfortran gnuplot-nox numdiff"
 # test also runs the hardening checks: clang with libFuzzer (libclang-rt-14-dev,
 # not pulled in by clang on Debian 12), cppcheck and clang-format.
 if [ "$what" = test ]; then packages="$packages clang libclang-rt-14-dev cppcheck clang-format"; fi
+# The MPI build (README "Running on a cluster"): test installs Open MPI, and
+# build/ has MPI whenever Open MPI is there (its tests run in the ctest below).
+if [ "$what" = test ]; then packages="$packages libopenmpi-dev openmpi-bin"; fi
 missing=""
 for p in $packages; do
   dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"
@@ -22,7 +25,8 @@ if [ -n "$missing" ]; then
 fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
+mpi=OFF; if command -v mpicxx >/dev/null 2>&1 && command -v mpirun >/dev/null 2>&1; then mpi=ON; fi
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMISTFLUT_MPI="$mpi"
 cmake --build build -j"$jobs"
 
 case "$what" in
@@ -50,7 +54,7 @@ case "$what" in
     # 2. The whole suite again under AddressSanitizer (with leak detection) and
     # UndefinedBehaviorSanitizer (first report fatal). No benchmarks there.
     cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMISTFLUT_SANITIZE=ON \
-      -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=TRUE
+      -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=TRUE -DMISTFLUT_MPI=OFF
     cmake --build build-asan -j"$jobs"
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
       ctest --test-dir build-asan --output-on-failure -j"$jobs"

@@ -14,3 +14,7 @@ target_link_libraries(bench_forced PRIVATE mf_run benchmark::benchmark)
 
 add_executable(bench_strips bench_strips.cpp)
 target_link_libraries(bench_strips PRIVATE mf_run benchmark::benchmark)
+
+# The per-item cost of the MPI distribution (run it under mpirun -np 2).
+add_executable(bench_distributed bench_distributed.cpp)
+target_link_libraries(bench_distributed PRIVATE mf_run benchmark::benchmark)

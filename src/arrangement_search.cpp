@@ -86,7 +86,7 @@ Extremes enumerate_all(int n, const ArrangementObjective& score, int nthreads)
 {
     const int branches = std::max(1, n - 1);
     std::vector<Extremes> part(static_cast<std::size_t>(branches));
-    parallel_for(branches, nthreads, [&](int b) {
+    auto branch = [&](int b) {
         Arrangement a(static_cast<std::size_t>(n));
         std::iota(a.begin(), a.end(), 0);
         if (n > 1) std::rotate(a.begin() + 1, a.begin() + 1 + b, a.begin() + 2 + b);
@@ -96,7 +96,25 @@ Extremes enumerate_all(int n, const ArrangementObjective& score, int nthreads)
             merge(e, Extremes{a, a, f, f, 1}, e.evaluations == 0);
         } while (n > 2 && std::next_permutation(a.begin() + 2, a.end()));
         progress_step("arrangements enumerated", branches);
-    });
+    };
+    distributed_for(
+        branches, nthreads, branch,
+        [&](int b, Bytes& out) {
+            const Extremes& e = part[b];
+            out.put(e.best);
+            out.put(e.worst);
+            out.put(e.best_score);
+            out.put(e.worst_score);
+            out.put(e.evaluations);
+        },
+        [&](int b, Bytes& in) {
+            Extremes& e = part[b];
+            in.get(e.best);
+            in.get(e.worst);
+            in.get(e.best_score);
+            in.get(e.worst_score);
+            in.get(e.evaluations);
+        });
     Extremes all;
     for (int b = 0; b < branches; ++b) merge(all, part[b], b == 0);
     return all;
@@ -139,11 +157,21 @@ Extremes search_all(const Case& c, const ArrangementObjective& score, double sig
 {
     const int n = c.nblade, items = 2 * restarts;
     std::vector<std::pair<Arrangement, double>> found(static_cast<std::size_t>(items));
-    parallel_for(items, nthreads, [&](int t) {
-        std::mt19937_64 gen = stream(c.iseed, restart_stream, t);
-        found[t] = anneal(n, score, t < restarts ? 1.0 : -1.0, sigma, steps, gen);
-        progress_step("arrangement restarts", items);
-    });
+    distributed_for(
+        items, nthreads,
+        [&](int t) {
+            std::mt19937_64 gen = stream(c.iseed, restart_stream, t);
+            found[t] = anneal(n, score, t < restarts ? 1.0 : -1.0, sigma, steps, gen);
+            progress_step("arrangement restarts", items);
+        },
+        [&](int t, Bytes& out) {
+            out.put(found[t].first);
+            out.put(found[t].second);
+        },
+        [&](int t, Bytes& in) {
+            in.get(found[t].first);
+            in.get(found[t].second);
+        });
     Extremes e;
     e.evaluations = static_cast<long long>(items) * (n < 3 ? 1 : steps + 1);
     for (int t = 0; t < restarts; ++t)
@@ -202,10 +230,14 @@ ArrangementResult search_arrangements(const Case& c, const ArrangementObjective&
     std::iota(a.given.begin(), a.given.end(), 0);
     a.given_score = score(a.given);
     a.random_scores.resize(static_cast<std::size_t>(std::max(0, c.narr)));
-    parallel_for(c.narr, nthreads, [&](int i) {
-        a.random_scores[i] = score(random_arrangement(c.iseed, i + 1, n));
-        progress_step("random arrangements", c.narr);
-    });
+    distributed_for(
+        c.narr, nthreads,
+        [&](int i) {
+            a.random_scores[i] = score(random_arrangement(c.iseed, i + 1, n));
+            progress_step("random arrangements", c.narr);
+        },
+        [&](int i, Bytes& b) { b.put(a.random_scores[i]); },
+        [&](int i, Bytes& b) { b.get(a.random_scores[i]); });
     summarise(a);
     const long long count = factorial_capped(n - 1, max_exhaustive_arrangements);
     Extremes e;

@@ -67,10 +67,14 @@ std::vector<double> evaluate(const SampleSystem& s, const Case& c,
                              int nthreads)
 {
     std::vector<double> af(patterns.size());
-    parallel_for(static_cast<int>(patterns.size()), nthreads, [&](int i) {
-        af[i] =
-            sample_amplification(s, c, gamma_of(patterns[i], "worst-case search"), tuned_amp).af;
-    });
+    distributed_for(
+        static_cast<int>(patterns.size()), nthreads,
+        [&](int i) {
+            af[i] =
+                sample_amplification(s, c, gamma_of(patterns[i], "worst-case search"), tuned_amp)
+                    .af;
+        },
+        [&](int i, Bytes& b) { b.put(af[i]); }, [&](int i, Bytes& b) { b.get(af[i]); });
     return af;
 }
 
@@ -128,12 +132,16 @@ ForcedMonteCarlo forced_monte_carlo(const Case& c, const CaseResult& base, doubl
     ForcedMonteCarlo mc;
     mc.samples.resize(c.nmc);
     const SampleSystem sys(c, base);
-    parallel_for(c.nmc, nthreads, [&](int i) {
-        const std::vector<double> gamma =
-            gamma_of(sample_deviation(c, i + 1), "Monte Carlo sample " + std::to_string(i + 1));
-        mc.samples[i] = sample_amplification(sys, c, gamma, tuned_amp);
-        progress_step("forced response samples", c.nmc);
-    });
+    distributed_for(
+        c.nmc, nthreads,
+        [&](int i) {
+            const std::vector<double> gamma =
+                gamma_of(sample_deviation(c, i + 1), "Monte Carlo sample " + std::to_string(i + 1));
+            mc.samples[i] = sample_amplification(sys, c, gamma, tuned_amp);
+            progress_step("forced response samples", c.nmc);
+        },
+        [&](int i, Bytes& b) { b.put(mc.samples[i]); },
+        [&](int i, Bytes& b) { b.get(mc.samples[i]); });
     summarise(mc, c.aflim);
     return mc;
 }

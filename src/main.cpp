@@ -5,6 +5,7 @@
 // 2 bad input (a bad option among them), 3 numerical failure. Long options
 // must be spelled out: no abbreviation is taken for another option.
 #include "deck.hpp"
+#include "distributed.hpp"
 #include "run.hpp"
 
 #include <boost/program_options.hpp>
@@ -63,10 +64,20 @@ std::string check_options(const po::variables_map& vm, const RunOptions& run)
     return "";
 }
 
+// Where the other ranks' messages go: nowhere (rank 0 prints them).
+std::ostream& quiet_stream()
+{
+    static std::ostream none(nullptr);
+    return none;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
 {
+    const DistributedSession session(argc, argv);  // every rank runs all of this
+    std::ostream& err = rank_index() == 0 ? std::cerr : quiet_stream();
+    std::ostream& out = rank_index() == 0 ? std::cout : quiet_stream();
     RunOptions run;
     run.version = MISTFLUT_VERSION;
     po::options_description opts("options");
@@ -107,23 +118,23 @@ int main(int argc, char** argv)
             vm);
         po::notify(vm);
     } catch (const po::error& e) {
-        std::cerr << "mistflut: error: " << e.what() << "\n(mistflut --help lists the options)\n";
+        err << "mistflut: error: " << e.what() << "\n(mistflut --help lists the options)\n";
         return exit_bad_input;
     }
     if (vm.count("help")) {
-        usage(std::cout, opts);
+        usage(out, opts);
         return exit_done;
     }
     if (vm.count("version")) {
-        std::cout << "mistflut " << MISTFLUT_VERSION << "\n";
+        out << "mistflut " << MISTFLUT_VERSION << "\n";
         return exit_done;
     }
     const std::string wrong = check_options(vm, run);
     if (!wrong.empty()) {
-        std::cerr << wrong << "\n";
+        err << wrong << "\n";
         return exit_bad_input;
     }
     const RunResult result = run_decks(run);
-    std::cerr << result.messages << std::flush;
+    err << result.messages << std::flush;
     return result.status;
 }

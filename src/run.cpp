@@ -3,6 +3,7 @@
 
 #include "analysis.hpp"
 #include "deck.hpp"
+#include "distributed.hpp"
 #include "failure.hpp"
 #include "listing.hpp"
 #include "files.hpp"
@@ -22,6 +23,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -59,14 +61,17 @@ std::string in_dir(const std::string& dir, const std::string& name)
 // Every case of every deck, numbered across the decks, with the command
 // line's overrides; each deck file's identity is added to inputs, and every
 // deck warning (FILE:LINE:COL: warning: ...) to messages.
-std::vector<Case> read_cases(const RunOptions& opt, InputFiles& inputs, std::string& messages)
+// text_of(d) is deck d's text.
+std::vector<Case> read_cases(const RunOptions& opt,
+                             const std::function<std::string(const std::string&)>& text_of,
+                             std::string& messages)
 {
     std::vector<Case> cases;
     DeckOptions deck_options;
     deck_options.strict = opt.strict;
     for (const std::string& d : opt.decks) {
         const std::string name = d == "-" ? "<stdin>" : d;
-        const std::string text = read_deck_text(d, opt.in ? *opt.in : std::cin, inputs);
+        const std::string text = text_of(d);
         std::vector<Case> more =
             read_deck(text, name, static_cast<int>(cases.size()) + 1, deck_options);
         for (const Case& c : more)
@@ -195,6 +200,50 @@ int draw_pictures(const std::string& plot_dir, const std::vector<std::string>& s
     return exit_done;
 }
 
+// Everything before the computing, with its bad input found on rank 0 alone
+// (directories made, decks read from files and standard input, the listing's
+// place checked); every rank then has rank 0's verdict, its deck texts and
+// its thread count, and reads the same cases from the same texts.
+std::vector<Case> prepare(const RunOptions& opt, std::vector<std::string>& made,
+                          std::string& messages, InputFiles& inputs, int& nthreads)
+{
+    Bytes shared;
+    std::vector<Case> cases;
+    std::exception_ptr failure;
+    if (rank_index() == 0) {
+        try {
+            if (!opt.csv_dir.empty()) make_output_dir(opt.csv_dir, "--csv", made);
+            if (!opt.plot_dir.empty()) make_output_dir(opt.plot_dir, "--plot", made);
+            remove_dirs_on_stop(made);  // a SIGTERM before the outputs are in place
+            if (!opt.listing_path.empty()) check_listing_dir(opt.listing_path);
+            std::vector<std::string> texts;
+            auto text_of = [&](const std::string& d) {
+                texts.push_back(read_deck_text(d, opt.in ? *opt.in : std::cin, inputs));
+                return texts.back();
+            };
+            cases = read_cases(opt, text_of, messages);
+            if (!opt.listing_path.empty()) refuse_input(opt.listing_path, inputs);
+            shared.put(nthreads);
+            shared.put(texts.size());
+            for (const std::string& t : texts) shared.put(t);
+        } catch (...) {
+            failure = std::current_exception();
+        }
+        if (rank_count() == 1 && failure) std::rethrow_exception(failure);
+    }
+    if (rank_count() == 1) return cases;
+    Bytes verdict{broadcast_text(failure ? "bad" : shared.data), 0};
+    if (failure) std::rethrow_exception(failure);
+    if (verdict.data == "bad") throw BadInput{"mistflut: error: rank 0 found bad input"};
+    if (rank_index() == 0) return cases;
+    std::vector<std::string> texts;
+    verdict.get(nthreads);
+    verdict.get(texts);
+    std::size_t next = 0;
+    return read_cases(
+        opt, [&](const std::string&) { return texts[next++]; }, messages);
+}
+
 // run_decks without the catching of failures; directories it creates are
 // added to made (removed again by the caller on failure). The progress line
 // is erased once the computing is over, before the listing can reach the
@@ -202,23 +251,19 @@ int draw_pictures(const std::string& plot_dir, const std::vector<std::string>& s
 int run_or_throw(const RunOptions& opt, ProgressReporter* progress, std::vector<std::string>& made,
                  std::string& messages)
 {
-    const int nthreads = opt.nthreads > 0
+    int nthreads = opt.nthreads > 0
         ? opt.nthreads
         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     if (opt.decks.empty()) throw BadInput{"mistflut: error: no deck given (mistflut --help)"};
     // Fail before computing, not after.
-    if (!opt.csv_dir.empty()) make_output_dir(opt.csv_dir, "--csv", made);
-    if (!opt.plot_dir.empty()) make_output_dir(opt.plot_dir, "--plot", made);
-    remove_dirs_on_stop(made);  // a SIGTERM before the outputs are in place
-    if (!opt.listing_path.empty()) check_listing_dir(opt.listing_path);
     InputFiles inputs;
-    std::vector<Case> cases = read_cases(opt, inputs, messages);
-    if (!opt.listing_path.empty()) refuse_input(opt.listing_path, inputs);
+    std::vector<Case> cases = prepare(opt, made, messages, inputs, nthreads);
 
     std::vector<CaseResult> results;
     std::vector<Studies> studies;
     compute(cases, nthreads, results, studies);
     if (progress) progress->finish();
+    if (rank_index() != 0) return exit_done;  // rank 0 writes every output
 
     std::map<std::string, std::string> files;
     std::vector<std::string> scripts;
@@ -251,7 +296,7 @@ int run_or_throw(const RunOptions& opt, ProgressReporter* progress, std::vector<
 // it is a terminal; none with --quiet.
 std::unique_ptr<ProgressReporter> progress_for(const RunOptions& opt)
 {
-    if (opt.quiet) return nullptr;
+    if (opt.quiet || rank_index() != 0) return nullptr;
     if (opt.progress_sink) {
         std::string* sink = opt.progress_sink;
         return std::make_unique<ProgressReporter>([sink](const std::string& s) { *sink += s; },

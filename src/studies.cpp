@@ -195,7 +195,7 @@ MonteCarloResult monte_carlo(const Case& c, const CaseResult& base, int nthreads
         sup.abar = support_on_twist(c, base.support);
         support_part = assemble_z(sup);
     }
-    parallel_for(c.nmc, nthreads, [&](int i) {
+    auto sample = [&](int i) {
         const std::vector<double> z = sample_normals(c.iseed, i + 1, n);
         std::vector<double> gamma(n);
         for (int k = 0; k < n; ++k) {
@@ -232,7 +232,10 @@ MonteCarloResult monte_carlo(const Case& c, const CaseResult& base, int nthreads
         complex_eigen(dim, zmat, false, values, vectors);
         mc.samples[i] = least_from_eigenvalues(n, zmat, values, c.fref_hz);
         progress_step("Monte Carlo samples", c.nmc);
-    });
+    };
+    distributed_for(
+        c.nmc, nthreads, sample, [&](int i, Bytes& b) { b.put(mc.samples[i]); },
+        [&](int i, Bytes& b) { b.get(mc.samples[i]); });
     summarise(mc);
     Case tuned = c;
     std::fill(tuned.gamma.begin(), tuned.gamma.end(), 0.0);

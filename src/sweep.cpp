@@ -199,6 +199,41 @@ double sweep_value(const Case& c)
 
 namespace {
 
+// A sweep node as bytes for distributed_for, field by field.
+void pack_point(const SweepPoint& p, Bytes& b)
+{
+    b.put(p.value);
+    b.put(p.least);
+    b.put(p.kind);
+    b.put(p.flags);
+    b.put(p.modes.size());
+    for (const SweepMode& m : p.modes) {
+        b.put(m.p);
+        b.put(m.freq_hz);
+        b.put(m.logdec);
+        b.put(m.nd);
+        b.put(m.shape);
+    }
+}
+
+void unpack_point(Bytes& b, SweepPoint& p)
+{
+    b.get(p.value);
+    b.get(p.least);
+    b.get(p.kind);
+    b.get(p.flags);
+    std::size_t n = 0;
+    b.get(n);
+    p.modes.resize(n);
+    for (SweepMode& m : p.modes) {
+        b.get(m.p);
+        b.get(m.freq_hz);
+        b.get(m.logdec);
+        b.get(m.nd);
+        b.get(m.shape);
+    }
+}
+
 // One node of a sweep: the case rerun at value x (coefficients reused unless
 // the variable changes them), its least stable mode, or the Monte Carlo mean.
 class NodeEvaluator {
@@ -244,10 +279,14 @@ public:
     {
         std::vector<SweepPoint> out(xs.size());
         const int inner = with_mc_ ? nthreads_ : 1;
-        parallel_for(static_cast<int>(xs.size()), with_mc_ ? 1 : nthreads_, [&](int i) {
-            out[i] = (*this)(xs[i], kinds[i], inner);
-            progress_step("sweep nodes", static_cast<long>(xs.size()));
-        });
+        distributed_for(
+            static_cast<int>(xs.size()), with_mc_ ? 1 : nthreads_,
+            [&](int i) {
+                out[i] = (*this)(xs[i], kinds[i], inner);
+                progress_step("sweep nodes", static_cast<long>(xs.size()));
+            },
+            [&](int i, Bytes& b) { pack_point(out[i], b); },
+            [&](int i, Bytes& b) { unpack_point(b, out[i]); });
         return out;
     }
 
@@ -413,14 +452,17 @@ std::vector<Boundary> boundaries(const NodeEvaluator& eval, const std::vector<Sw
         if ((fa < 0.0) != (fb < 0.0) && fb != 0.0) slots.push_back({false, i});
     }
     std::vector<Boundary> out(slots.size());
-    parallel_for(static_cast<int>(slots.size()), eval.outer_threads(), [&](int k) {
-        const SweepPoint& a = nodes[slots[k].i];
-        const SweepPoint& b = nodes[slots[k].i + 1];
-        out[k] = slots[k].exact
-            ? Boundary{a.value, a.least.freq_hz, a.least.nd}
-            : bracket_boundary(eval, a.value, a.least.min_damping, b.value, b.least.min_damping);
-        progress_step("sweep boundaries", static_cast<long>(slots.size()));
-    });
+    distributed_for(
+        static_cast<int>(slots.size()), eval.outer_threads(),
+        [&](int k) {
+            const SweepPoint& a = nodes[slots[k].i];
+            const SweepPoint& b = nodes[slots[k].i + 1];
+            out[k] = slots[k].exact ? Boundary{a.value, a.least.freq_hz, a.least.nd}
+                                    : bracket_boundary(eval, a.value, a.least.min_damping, b.value,
+                                                       b.least.min_damping);
+            progress_step("sweep boundaries", static_cast<long>(slots.size()));
+        },
+        [&](int k, Bytes& b) { b.put(out[k]); }, [&](int k, Bytes& b) { b.get(out[k]); });
     return out;
 }
 

@@ -140,3 +140,25 @@ mf_test(test_smith_resonance mf_smith mf_reference)
 add_test(NAME style.code_size COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/code_size.sh ${CMAKE_SOURCE_DIR})
 add_test(NAME style.code_size.selftest COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/code_size.sh --selftest)
 set_tests_properties(style.code_size style.code_size.selftest PROPERTIES LABELS style SKIP_RETURN_CODE 77)
+
+# The MPI build (label mpi; README "Running on a cluster"): each deck of
+# tests/mpi run by one process (--threads 1 and 2) and by mpirun with 1, 2, 3
+# ranks gives the same exit status, the same messages and byte-identical
+# listing and CSV files (tests/mpi_compare.cmake): a multi-case deck with a
+# sweep with a boundary and a Monte Carlo, arrangement searches (exhaustive
+# and annealed), a forced-response Monte Carlo, a numerical failure in a
+# Monte Carlo sample (exit 3, nothing written) and a bad deck (exit 2).
+if(MISTFLUT_MPI)
+  foreach(deck studies:0 arrange:0 forced:0 fails:3 bad:2)
+    string(REPLACE ":" ";" parts ${deck})
+    list(GET parts 0 name)
+    list(GET parts 1 status)
+    add_test(NAME mpi.${name}
+             COMMAND ${CMAKE_COMMAND} -DMISTFLUT=$<TARGET_FILE:mistflut> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                     -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/mpi/${name}.nml -DSTATUS=${status}
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mpi_${name}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_compare.cmake)
+    set_tests_properties(mpi.${name} PROPERTIES LABELS mpi TIMEOUT 120 PROCESSORS 2 ENVIRONMENT
+                         "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  endforeach()
+endif()
