@@ -2,7 +2,7 @@
 // against the item itself, one 38-blade Monte Carlo sample (TP125-like, the
 // flutter eigenproblem of src/studies.cpp). Run under mpirun with 2 ranks:
 //   mpirun -np 2 bench_distributed
-// BM_round_trip: distributed_for over items whose body does nothing and
+// BM_round_trip: a distributed loop over items whose body does nothing and
 // whose result is one Monte Carlo sample's (a LeastStable, 24 bytes): the
 // wall time per item is the scheduling round trip, the messages, the bytes
 // and the final broadcast; counters give messages and bytes per item.
@@ -27,16 +27,20 @@ namespace {
 constexpr double pi = 3.14159265358979323846;
 constexpr int items_per_loop = 2000;
 
-// items results of a sample's size, through every rank.
+// items results of a sample's size, through every rank; rank 0 only
+// schedules, so every item makes the round trip.
 void distributed_loop(int items)
 {
     std::vector<LeastStable> out(static_cast<std::size_t>(items));
-    distributed_for(
-        items, 1,
-        [&](int i) {
-            out[i] = LeastStable{1.0 * i, 2.0, i};
-        },
-        [&](int i, Bytes& b) { b.put(out[i]); }, [&](int i, Bytes& b) { b.get(out[i]); });
+    const DistributedLoop loop{items,
+                               1,
+                               [&](int i) {
+                                   out[i] = LeastStable{1.0 * i, 2.0, i};
+                               },
+                               [&](int i, Bytes& b) { b.put(out[i]); },
+                               [&](int i, Bytes& b) { b.get(out[i]); },
+                               false};
+    run_distributed(loop);
     benchmark::DoNotOptimize(out.data());
 }
 
@@ -56,9 +60,8 @@ void BM_round_trip(benchmark::State& state)
     state.counters["bytes/item"] = static_cast<double>(after.bytes - before.bytes) / items;
     state.counters["bcast_bytes/item"] =
         static_cast<double>(after.broadcast_bytes - before.broadcast_bytes) / items;
-    state.counters["us/item"] =
-        benchmark::Counter(static_cast<double>(items) * 1e-6,
-                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["s/item"] = benchmark::Counter(
+        static_cast<double>(items), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_round_trip)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -89,8 +92,8 @@ void BM_monte_carlo_sample(benchmark::State& state)
         });
     }
     state.SetItemsProcessed(state.iterations() * c.nmc);
-    state.counters["us/item"] =
-        benchmark::Counter(static_cast<double>(state.iterations() * c.nmc) * 1e-6,
+    state.counters["s/item"] =
+        benchmark::Counter(static_cast<double>(state.iterations() * c.nmc),
                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_monte_carlo_sample)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -126,48 +126,53 @@ int worker_threads(const DistributedLoop& loop)
     return threads_allowed ? std::max(1, std::min(loop.nthreads, loop.count)) : 1;
 }
 
-// One worker thread of a worker rank (tag t + 1): asks `ahead` indices, then
-// sends each item's record with its index as the next request, until rank 0
-// answers -1 to every request it has out.
+// One worker thread of a worker rank (tag t + 1): asks `ahead` times, then
+// sends the records of each run of items it was given (first, n) as its next
+// request, until rank 0 answers n = 0 to every request it has out.
 void worker_thread(const DistributedLoop& loop, int t)
 {
     const int tag = t + 1;
     auto send = [&](const std::string& m) {
         MPI_Send(m.data(), static_cast<int>(m.size()), MPI_CHAR, 0, tag, comm);
     };
+    int run[2] = {0, 0};  // first index, count
     auto next = [&]() {
-        int i = -1;
-        MPI_Recv(&i, 1, MPI_INT, 0, tag, comm, MPI_STATUS_IGNORE);
-        return i;
+        MPI_Recv(run, 2, MPI_INT, 0, tag, comm, MPI_STATUS_IGNORE);
+        return run[1];
     };
     Bytes hello;
-    hello.put(-1);
+    hello.put(0);
+    hello.put(0);
     for (int k = 0; k < ahead; ++k) send(hello.data);
-    for (int i = next(); i >= 0; i = next()) {
+    while (next() > 0) {
         Bytes m;
-        m.put(i);
-        m.data += compute_item(loop, i, nullptr);
+        m.put(run[0]);
+        m.put(run[1]);
+        for (int i = run[0]; i < run[0] + run[1]; ++i) m.put(compute_item(loop, i, nullptr));
         send(m.data);
     }
-    for (int k = 1; k < ahead; ++k) next();  // the answers still on their way: -1
+    for (int k = 1; k < ahead; ++k) next();  // the answers still on their way: n = 0
 }
 
-// Rank 0: its own threads take indices from the counter too; this thread
-// answers the workers' requests, the next index or -1, until every worker
-// thread has had its last -1.
+// Rank 0: its own threads take indices one by one from the counter too; this
+// thread answers the workers' requests with the next run of indices, a
+// share of what is left (guided: runs shrink to one item at the end, so a
+// slow item does not hold the others) or n = 0, until every worker thread has
+// had its last n = 0.
 std::string serve(const DistributedLoop& loop, std::vector<std::exception_ptr>& errors)
 {
     std::vector<std::string> records(static_cast<std::size_t>(loop.count));
     std::atomic<int> counter{0};
     std::vector<std::thread> local;
-    const int own = std::max(1, std::min(loop.nthreads, loop.count));
+    const int own = loop.root_computes ? std::max(1, std::min(loop.nthreads, loop.count)) : 0;
     for (int t = 0; t < own; ++t)
         local.emplace_back([&]() {
             for (int i; (i = counter++) < loop.count;)
                 records[i] = compute_item(loop, i, &errors[i]);
         });
-    const int last_answers = (ranks - 1) * worker_threads(loop) * ahead;
-    for (int stops = 0; stops < last_answers;) {
+    const int remote = (ranks - 1) * worker_threads(loop);
+    const int share = 2 * (own + remote);
+    for (int stops = 0; stops < remote * ahead;) {
         int flag = 0;
         MPI_Status st;
         MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, comm, &flag, &st);
@@ -181,16 +186,16 @@ std::string serve(const DistributedLoop& loop, std::vector<std::exception_ptr>& 
         m.data.resize(static_cast<std::size_t>(size));
         MPI_Recv(&m.data[0], size, MPI_CHAR, st.MPI_SOURCE, st.MPI_TAG, comm, MPI_STATUS_IGNORE);
         traffic.messages += 2;  // this request and its answer
-        traffic.bytes += static_cast<long long>(size + sizeof(int));
-        int done = -1;
-        m.get(done);
-        if (done >= 0) records[done] = m.data.substr(m.at);
-        int give = counter++;
-        if (give >= loop.count) {
-            give = -1;
-            ++stops;
-        }
-        MPI_Send(&give, 1, MPI_INT, st.MPI_SOURCE, st.MPI_TAG, comm);
+        traffic.bytes += static_cast<long long>(size + 2 * sizeof(int));
+        int run[2] = {0, 0};
+        m.get(run[0]);
+        m.get(run[1]);
+        for (int i = run[0]; i < run[0] + run[1]; ++i) m.get(records[i]);
+        const int n = std::max(1, (loop.count - counter.load()) / share);
+        run[0] = counter.fetch_add(n);
+        run[1] = std::max(0, std::min(n, loop.count - run[0]));
+        if (run[1] == 0) ++stops;
+        MPI_Send(run, 2, MPI_INT, st.MPI_SOURCE, st.MPI_TAG, comm);
     }
     for (std::thread& t : local) t.join();
     Bytes blob;

@@ -94,6 +94,7 @@ struct DistributedLoop {
     std::function<void(int)> body;
     std::function<void(int, Bytes&)> pack;
     std::function<void(int, Bytes&)> unpack;
+    bool root_computes = true;  // false: rank 0 only schedules (bench/bench_distributed.cpp)
 };
 void run_distributed(const DistributedLoop& loop);
 
