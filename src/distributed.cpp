@@ -31,13 +31,13 @@ DistributionTraffic traffic;            // rank 0's count (distribution_traffic)
 enum FailureKind : int { bad_input = 1, invalid_input, numerical, other, unknown };
 struct UnknownFailure {};  // an item threw something that is no std::exception
 
-// Called inside a catch block: the record of the exception being handled.
-void record_failure(Bytes& out)
+// The record of the exception failure.
+void record_failure(const std::exception_ptr& failure, Bytes& out)
 {
     int kind = unknown;
     std::string what;
     try {
-        throw;
+        std::rethrow_exception(failure);
     } catch (const BadInput& e) {
         kind = bad_input;
         what = e.message;
@@ -79,10 +79,11 @@ std::string compute_item(const DistributedLoop& loop, int i, std::exception_ptr*
         out.put('o');
         loop.pack(i, out);
     } catch (...) {
-        if (error) *error = std::current_exception();
+        const std::exception_ptr e = std::current_exception();
+        if (error) *error = e;
         out.data.clear();
         out.put('f');
-        record_failure(out);
+        record_failure(e, out);
     }
     return out.data;
 }

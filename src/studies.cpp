@@ -233,9 +233,8 @@ MonteCarloResult monte_carlo(const Case& c, const CaseResult& base, int nthreads
         mc.samples[i] = least_from_eigenvalues(n, zmat, values, c.fref_hz);
         progress_step("Monte Carlo samples", c.nmc);
     };
-    distributed_for(
-        c.nmc, nthreads, sample, [&](int i, Bytes& b) { b.put(mc.samples[i]); },
-        [&](int i, Bytes& b) { b.get(mc.samples[i]); });
+    auto pack = [&](int i, Bytes& b) { b.put(mc.samples[i]); };
+    distributed_for(c.nmc, nthreads, sample, pack, [&](int i, Bytes& b) { b.get(mc.samples[i]); });
     summarise(mc);
     Case tuned = c;
     std::fill(tuned.gamma.begin(), tuned.gamma.end(), 0.0);
