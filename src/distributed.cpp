@@ -26,6 +26,8 @@ namespace {
 std::atomic<bool> distributing{false};  // a distributed loop runs on this rank
 DistributionTraffic traffic;            // rank 0's count (distribution_traffic)
 
+#ifdef MISTFLUT_MPI
+
 // A failed item travels as its kind and message and is thrown again as the
 // same type, so the case's message and exit status are those of one process.
 enum FailureKind : int { bad_input = 1, invalid_input, numerical, other, unknown };
@@ -113,8 +115,6 @@ void adopt_records(const DistributedLoop& loop, const std::string& blob,
     Bytes f{failure, 1};
     rethrow_failure(f);
 }
-
-#ifdef MISTFLUT_MPI
 
 MPI_Comm comm = MPI_COMM_NULL;  // the job's own communicator (a copy of the world)
 int my_rank = 0, ranks = 1;

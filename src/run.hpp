@@ -11,6 +11,9 @@
 // file as an input deck (same device and inode: links count): exit 2.
 // --csv and --plot directories are created with their parents when missing,
 // only once every file is ready to be written.
+// In an MPI job (distributed.hpp) every rank computes, rank 0 alone reads the
+// decks (the others parse its texts), makes the directories and writes; every
+// rank returns the same status, but for a failure in writing (rank 0 alone).
 #pragma once
 
 #include <iosfwd>
