@@ -6,20 +6,99 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace mistflut {
+
+namespace {
+
+// The root search on f(lam) = g(lam) - lam: the last point, the bracket (once
+// f has changed sign: f(lo) > 0 > f(hi) or the reverse), the Illinois halving
+// flags.
+struct PkRoot {
+    double lam_prev = 0.0, f_prev = 0.0;
+    bool bracket = false;
+    double a = 0.0, fa = 0.0, b = 0.0, fb = 0.0;
+    int side = 0;  // which end was kept last (Illinois: -1 a, +1 b)
+};
+
+// Adds the evaluation (lam, f) to the bracket.
+void pk_record(PkRoot& r, double lam, double f)
+{
+    if (!r.bracket) {
+        if (r.f_prev != 0.0 && (f > 0.0) != (r.f_prev > 0.0)) {
+            r.bracket = true;
+            r.a = std::min(lam, r.lam_prev);
+            r.fa = lam < r.lam_prev ? f : r.f_prev;
+            r.b = std::max(lam, r.lam_prev);
+            r.fb = lam < r.lam_prev ? r.f_prev : f;
+        }
+        return;
+    }
+    if ((f > 0.0) == (r.fa > 0.0)) {
+        r.a = lam;
+        r.fa = f;
+        if (r.side == -1) r.fb *= 0.5;  // Illinois: b kept twice, halve its weight
+        r.side = -1;
+    } else {
+        r.b = lam;
+        r.fb = f;
+        if (r.side == 1) r.fa *= 0.5;
+        r.side = 1;
+    }
+}
+
+// In:  the search so far, the evaluation (lam, f) just made (|f| above the
+//      tolerance).
+// Out: the next lam. The secant through the last two points; without a
+//      bracket it is replaced by the fixed-point step lam + f when it is not
+//      finite and positive, longer than 2|f| (|g'| > 1/2), or the residual
+//      did not halve (the secant cycling across a kink of g); with a bracket
+//      by the Illinois step when the secant leaves the bracket or the
+//      residual did not halve. A bracket narrower than the tolerance with f
+//      of one sign at each end is a jump of g: no fixed point (throws).
+double pk_next_lam(PkRoot& r, double lam, double f)
+{
+    const bool shrank = std::fabs(f) <= 0.5 * std::fabs(r.f_prev);
+    double secant = std::numeric_limits<double>::quiet_NaN();
+    if (f != r.f_prev) secant = lam - f * (lam - r.lam_prev) / (f - r.f_prev);
+    const bool was_bracketed = r.bracket;
+    pk_record(r, lam, f);
+    r.f_prev = f;
+    r.lam_prev = lam;
+    if (!r.bracket) {
+        if (std::isfinite(secant) && secant > 0.0 &&
+            std::fabs(secant - lam) <= 2.0 * std::fabs(f) && shrank)
+            return secant;
+        return lam + f;
+    }
+    if (r.b - r.a <= pk_tolerance * r.b) {
+        std::ostringstream msg;
+        msg << "IPK = 1: no fixed point: the followed mode's frequency jumps between lam = " << r.a
+            << " (lam0 Re sqrt(1+p) - lam = " << r.fa << ") and lam = " << r.b << " (" << r.fb
+            << "), an acoustic resonance crossing";
+        throw NumericalFailure(msg.str());
+    }
+    if (was_bracketed && shrank && std::isfinite(secant) && secant > r.a && secant < r.b)
+        return secant;
+    const double x = r.a - r.fa * (r.b - r.a) / (r.fb - r.fa);
+    return x > r.a && x < r.b ? x : 0.5 * (r.a + r.b);
+}
+
+}  // namespace
 
 // In:  the case (RFREQ = lam0), its support compliance, a report-form mode
 //      with its shape.
 // Out: the mode of (Kbar - (mu/lam0^2) Abar(lam)) y = Omega^2 Mbar y with
 //      lam = lam0 Re sqrt(1+p) to pk_tolerance, nearest in shape to the start.
 // The root of f(lam) = g(lam) - lam, g(lam) = lam0 Re sqrt(1+p(lam)), by the
-// secant through the last two evaluations, the report form being the first
-// (f(lam0) = g(lam0) - lam0 from the start mode, no coefficients needed); a
-// secant step that is not finite and positive or is more than twice the
-// fixed-point step g(lam) - lam (|g'| > 1/2: not a gentle contraction) is
-// replaced by the fixed-point step lam <- g(lam).
+// secant through the last two evaluations (the report form the first, f(lam0)
+// from the start mode, no coefficients needed), safeguarded (pk_next_lam):
+// the fixed-point step lam <- g(lam) until f changes sign, then Illinois on
+// the bracket, wherever the secant would leave it or not halve |f| (g has a
+// square-root kink or a jump at each acoustic resonance crossing, on which
+// the plain secant can cycle).
 // With reuse (the report form's N phases), a phase whose harmonic in the
 // followed mode (the larger of the start's and the last iteration's |u_r|,
 // largest 1) is at most pk_phase_floor keeps its coefficients at lam0: it
@@ -38,7 +117,9 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
     const double lam0 = strips ? 1.0 : c.rfreq;
     std::vector<cplx> shape = start.shape;
     double lam = lam0 * std::sqrt(1.0 + start.p).real();
-    double lam_prev = lam0, f_prev = lam - lam0;
+    PkRoot rf;
+    rf.lam_prev = lam0;
+    rf.f_prev = lam - lam0;
     for (int it = 1; it <= pk_max_iterations; ++it) {
         Case s = c;
         if (!strips) s.rfreq = lam;
@@ -82,17 +163,7 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
             m.rfreq_mode = strips ? lam * c.rfreq : lam;  // IBLADE = 3: the reference strip's
             return m;
         }
-        const double f = next - lam;
-        double step = f;
-        if (f != f_prev) {
-            const double secant = -f * (lam - lam_prev) / (f - f_prev);
-            if (std::isfinite(secant) && lam + secant > 0.0 &&
-                std::fabs(secant) <= 2.0 * std::fabs(f))
-                step = secant;
-        }
-        lam_prev = lam;
-        f_prev = f;
-        lam += step;
+        lam = pk_next_lam(rf, lam, next - lam);
     }
     std::ostringstream msg;
     msg << "IPK = 1: the mode starting at p = " << start.p << " did not settle to " << pk_tolerance

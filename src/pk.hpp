@@ -27,9 +27,10 @@ void make_frequency_consistent(const Case& c, const std::vector<double>& support
                                double damping_frequency_ratio = 1.0);
 
 // One mode: start from report-form mode `start` and iterate (the secant on
-// lam, the report form its first point); with reuse (the report form's
-// phases), only the phases present in the mode are recomputed. Exposed for
-// tests.
+// lam, the report form its first point, safeguarded by the fixed-point step
+// and an Illinois bracket; NumericalFailure when g jumps across the root);
+// with reuse (the report form's phases), only the phases present in the mode
+// are recomputed. Exposed for tests.
 FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
                             const FlutterMode& start, double damping_frequency_ratio = 1.0,
                             const std::vector<PhaseResult>* reuse = nullptr);

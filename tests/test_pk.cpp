@@ -5,6 +5,7 @@
 // written out here.
 #include "analysis.hpp"
 #include "deck.hpp"
+#include "flutter.hpp"
 #include "pk.hpp"
 #include "studies.hpp"
 
@@ -12,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace mistflut;
@@ -270,4 +272,96 @@ TEST(PkMethod, FlutterSpeedIsTheKMethodSpeed)
     EXPECT_NEAR(got, expected, 2e-4 * expected);
     EXPECT_NEAR(std::sqrt(1.0 + m.p).real(), kf.omega_ratio, 2e-4 * kf.omega_ratio);
     EXPECT_NEAR(m.rfreq_mode / got, std::sqrt(1.0 + m.p).real(), 1e-9);
+}
+
+namespace {
+
+// A nearly tuned six-blade row at the TP125 cascade (s/c 0.8134, stagger
+// 29.75 deg, M 0.795, lam0 1.79, eta 0.44, mu 0.76; the report's Table 2
+// values, six blades instead of 38), blade frequencies 1 + 1e-4 x (1, -1,
+// 0.5, -0.3, 0.2, 0): its least stable mode's p-k map has an acoustic
+// resonance crossing near lam = 1.8507 (g jumps by 0.02 there), on which the
+// plain secant cycled for 100 passes.
+Case six_blade_case(int npk)
+{
+    Case c;
+    c.number = 1;
+    c.title = "SIX";
+    c.nblade = 6;
+    c.fref_hz = 1000.0;
+    c.iaero = 1;
+    c.soverc = 0.8134;
+    c.staggr_deg = 29.75;
+    c.mach = 0.795;
+    c.rfreq = 1.79;
+    c.eta = 0.44;
+    c.amu = 0.76;
+    const double x[6] = {1.0, -1.0, 0.5, -0.3, 0.2, 0.0};
+    for (double v : x) c.gamma.push_back(std::pow(1.0 + 1e-4 * v, 2) - 1.0);
+    c.dpi.assign(6, 0.0);
+    c.jrat.assign(6, 1.0);
+    c.ipk = 1;
+    c.npk = npk;
+    return c;
+}
+
+// Expected: m is a fixed point of the p-k map: lam0 Re sqrt(1+p) = lam (1e-9
+// relative: the 1e-10 tolerance times a contraction below 10), and the p-k
+// eigenproblem rebuilt from scratch at lam (all N phases recomputed, no reuse
+// of the report form's, no support: IMECH = 0) has m.p among its eigenvalues
+// (1e-9: the last step's change of lam, below 1e-10 lam, times dp/dlam, about
+// 2 here as the iteration shows, plus rounding).
+void expect_fixed_point(Case c, const FlutterMode& m)
+{
+    const double lam0 = c.rfreq, lam = m.rfreq_mode;
+    EXPECT_NEAR(lam, lam0 * std::sqrt(1.0 + m.p).real(), 1e-9 * lam);
+    c.rfreq = lam;
+    const FlutterInput in = flutter_input(c, case_phases(c), {}, 1.0);
+    const FlutterResult r = eigen_of(in, assemble_z_pk(in, lam0));
+    double best = 1e300;
+    for (const FlutterMode& x : r.modes) best = std::min(best, std::abs(x.p - m.p));
+    EXPECT_LT(best, 1e-9);
+}
+
+}  // namespace
+
+// Expected: the nearly tuned six-blade row converges with the bracketed
+// search (the old secant failed here) and every mode (NPK = 0) is a fixed
+// point, checked through the report form (expect_fixed_point). The least
+// stable one settles below the crossing, at lam = 1.83711 (the sign change
+// of lam0 Re sqrt(1+p) - lam lies between 1.8097 and 1.8364, seen in the
+// iteration; 1e-4 asserted, the range of that bracket).
+TEST(PkMethod, NearlyTunedRowConvergesAcrossACrossing)
+{
+    const Case c = six_blade_case(0);
+    const CaseResult r = analyse_case(c);
+    ASSERT_EQ(r.eigen.modes.size(), 6u);
+    for (const FlutterMode& m : r.eigen.modes) {
+        ASSERT_GT(m.pk_iterations, 0);
+        expect_fixed_point(c, m);
+    }
+    EXPECT_NEAR(r.eigen.modes.front().rfreq_mode, 1.83711, 1e-4);
+}
+
+// Expected: a Monte Carlo with IPK = 1 on the same cascade (SIGMAF 1e-4, the
+// nearly tuned draws about the six-blade row) runs, and each sample's
+// consistent mode is a fixed point (expect_fixed_point on the sample's case,
+// same draws, sample_normals).
+TEST(PkMethod, MonteCarloSamplesAreFixedPoints)
+{
+    Case c = six_blade_case(1);
+    c.gamma.assign(6, 0.0);
+    c.nmc = 3;
+    c.sigmaf = 1e-4;
+    const CaseResult base = analyse_case(c);
+    const MonteCarloResult mc = monte_carlo(c, base, 1);
+    for (int i = 0; i < c.nmc; ++i) {
+        Case s = c;
+        const std::vector<double> z = sample_normals(c.iseed, i + 1, c.nblade);
+        for (int k = 0; k < c.nblade; ++k) s.gamma[k] = std::pow(1.0 + c.sigmaf * z[k], 2) - 1.0;
+        const CaseResult rs = analyse_case(s);
+        const FlutterMode& m = rs.eigen.modes.front();
+        EXPECT_NEAR(mc.samples[i].min_damping, m.p.imag(), 1e-12);
+        expect_fixed_point(s, m);
+    }
 }
