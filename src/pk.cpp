@@ -15,9 +15,12 @@ namespace {
 
 // The root search on f(lam) = g(lam) - lam: the last point, the bracket (once
 // f has changed sign: f(lo) > 0 > f(hi) or the reverse), the Illinois halving
-// flags.
+// flags. The report form's point (lam0, f0) is the first secant point but
+// never a bracket end: its mode is the start, not yet the followed one (the
+// first pass may pick another branch of the nodal diameter).
 struct PkRoot {
     double lam_prev = 0.0, f_prev = 0.0;
+    bool evaluated = false;  // (lam_prev, f_prev) is an evaluation of the followed mode
     bool bracket = false;
     double a = 0.0, fa = 0.0, b = 0.0, fb = 0.0;
     int side = 0;  // which end was kept last (Illinois: -1 a, +1 b)
@@ -27,7 +30,7 @@ struct PkRoot {
 void pk_record(PkRoot& r, double lam, double f)
 {
     if (!r.bracket) {
-        if (r.f_prev != 0.0 && (f > 0.0) != (r.f_prev > 0.0)) {
+        if (r.evaluated && r.f_prev != 0.0 && (f > 0.0) != (r.f_prev > 0.0)) {
             r.bracket = true;
             r.a = std::min(lam, r.lam_prev);
             r.fa = lam < r.lam_prev ? f : r.f_prev;
@@ -65,6 +68,7 @@ double pk_next_lam(PkRoot& r, double lam, double f)
     if (f != r.f_prev) secant = lam - f * (lam - r.lam_prev) / (f - r.f_prev);
     const bool was_bracketed = r.bracket;
     pk_record(r, lam, f);
+    r.evaluated = true;
     r.f_prev = f;
     r.lam_prev = lam;
     if (!r.bracket) {
@@ -75,9 +79,11 @@ double pk_next_lam(PkRoot& r, double lam, double f)
     }
     if (r.b - r.a <= pk_tolerance * r.b) {
         std::ostringstream msg;
-        msg << "IPK = 1: no fixed point: the followed mode's frequency jumps between lam = " << r.a
-            << " (lam0 Re sqrt(1+p) - lam = " << r.fa << ") and lam = " << r.b << " (" << r.fb
-            << "), an acoustic resonance crossing";
+        msg.precision(12);
+        msg << "IPK = 1: no fixed point: lam0 Re sqrt(1+p(lam)) - lam changes sign by a jump "
+               "between lam = "
+            << r.a << " and lam = " << r.b
+            << " (the followed mode's frequency jumps there, an acoustic resonance crossing)";
         throw NumericalFailure(msg.str());
     }
     if (was_bracketed && shrank && std::isfinite(secant) && secant > r.a && secant < r.b)

@@ -365,3 +365,28 @@ TEST(PkMethod, MonteCarloSamplesAreFixedPoints)
         expect_fixed_point(s, m);
     }
 }
+
+// Expected: a 38-blade TP125 Monte Carlo sample (Table 2's cascade, SIGMAF
+// 0.05, ISEED 2, sample 85 of NMC 100 through the deck) whose result the
+// bracketed search changed (the plain secant ended at ND -8, Im p 0.0408;
+// now ND -16, Im p 0.0374): it is a fixed point (expect_fixed_point), and
+// its damping is the deck run's (the CSV's 10 digits: 1e-9).
+TEST(PkMethod, MistunedTp125SampleIsAFixedPoint)
+{
+    Case c = six_blade_case(1);
+    c.nblade = 38;
+    c.fref_hz = 1098.0;
+    c.sigmaf = 0.05;
+    c.iseed = 2;
+    const std::vector<double> z = sample_normals(c.iseed, 85, c.nblade);
+    c.gamma.clear();
+    for (int k = 0; k < c.nblade; ++k) c.gamma.push_back(std::pow(1.0 + c.sigmaf * z[k], 2) - 1.0);
+    c.dpi.assign(38, 0.0);
+    c.jrat.assign(38, 1.0);
+    c.sigmaf = 0.0;
+    const CaseResult r = analyse_case(c);
+    const FlutterMode& m = r.eigen.modes.front();
+    ASSERT_GT(m.pk_iterations, 0);
+    expect_fixed_point(c, m);
+    EXPECT_NEAR(m.p.imag(), 0.03735891936, 1e-9);  // the deck run's sample 85
+}
