@@ -48,7 +48,7 @@ target_include_directories(mf_flutter PUBLIC src)
 target_link_libraries(mf_flutter PUBLIC ${LAPACK_LIBRARIES})
 
 add_library(mf_deck STATIC src/deck.cpp src/deck_table.cpp src/deck_check.cpp src/deck_check_strips.cpp src/deck_cards.cpp
-            src/deck_check_studies.cpp)
+            src/deck_check_studies.cpp src/deck_cards_strips.cpp)
 target_include_directories(mf_deck PUBLIC src)
 target_link_libraries(mf_deck PUBLIC namelist)
 

@@ -197,6 +197,7 @@ std::vector<std::string> index_names(const DeckVariable& v);
 // 1..N (k, l, r), 0..N/2 (nd), 1..NSTRIP (j), 1..NMODE (m).
 struct IndexCounts {
     int nblade = 0, nstrip = 0, nmode = 0;
+    int nstrip_line = 0, nmode_line = 0;  // where NSTRIP, NMODE were given (0: not given)
 };
 int index_lo(const std::string& index);
 int index_hi(const std::string& index, const IndexCounts& n);

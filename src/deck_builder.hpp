@@ -22,6 +22,9 @@ using nml::Value;
 // The scalars and arrays IBLADE = 3 replaces by its strips (SOVERC .. AMU,
 // FND; deck_check_strips.cpp): not required, and refused when given.
 bool replaced_by_strips(const std::string& name);
+// The variables SWEEP can name for IAERO, NMC and the blade model (strips:
+// IBLADE = 3; deck_check.cpp).
+std::vector<std::string> usable_sweeps(int iaero, int nmc, bool strips);
 
 class Builder {
 public:

@@ -11,68 +11,15 @@
 #include "deck_cards.hpp"
 
 #include "cards.hpp"
+#include "deck_card_reader.hpp"
 
 #include <map>
 #include <utility>
 
 namespace mistflut {
+namespace card_detail {
 
-namespace {
-
-using nml::Pos;
 using nml::Type;
-
-class CardReader {
-public:
-    CardReader(const std::vector<std::string>& lines, std::size_t control, const std::string& file,
-               int number, const std::string& title)
-        : lines_(lines),
-          file_(file),
-          next_(control),
-          case_name_("case " + std::to_string(number) + " ('" + title + "')")
-    {}
-
-    // Reads every card of the case into in (given, absent_at, warnings).
-    void read_all(CaseInput& in);
-    std::size_t next() const { return next_; }
-    const std::vector<nml::Warning>& warnings() const { return warnings_; }
-    // The message with the case and the card of its line in front.
-    nml::Error on_card(const nml::Error& e) const;
-
-private:
-    const std::vector<std::string>& lines_;
-    const std::string& file_;
-    std::size_t next_;
-    std::string case_name_;
-    std::map<int, std::string> card_at_;  // line (from 1) -> "cascade card"
-    std::vector<nml::Warning> warnings_;
-    CaseInput* in_ = nullptr;
-    int n_ = 0, iaero_ = 1, imech_ = 0, iblade_ = 1, ipk_ = 0, iforce_ = 0, iarr_ = 0;
-    bool ifreq_ = false;
-    long long nkcard_ = 0, nacard_ = 0;
-
-    std::vector<cards::FieldValue> read(const char* format, const std::string& what);
-    void take(const std::string& name, const cards::FieldValue& f, int k = 0, int l = 0);
-    void take_complex(const std::string& name, const cards::FieldValue& re,
-                      const cards::FieldValue& im, int r, int l = 0);
-    void read_control();
-    void read_fixed_cards();
-    void read_bending_card();
-    void read_pk_card();
-    void read_forced_cards();
-    void read_arrangement_card();
-    void read_blade_cards();
-    void read_coefficient_cards();
-    void read_strip_coefficient_cards();
-    void read_asup_cards();
-    void read_fnd_cards();
-    void read_strip_cards();
-    void read_modal_force_cards();
-    void read_indexed(const char* format, const std::string& what, long long count,
-                      const char* first, long long first_hi, const char* second,
-                      long long second_hi, const std::vector<std::string>& names);
-    int nstrip_ = 0, nmode_ = 0;
-};
 
 nml::Error CardReader::on_card(const nml::Error& e) const
 {
@@ -155,6 +102,7 @@ long long card_integer(const cards::FieldValue& f, const std::string& name, long
 // follow: they are checked here, and any error ends the case.
 void CardReader::read_control()
 {
+    control_line_ = static_cast<int>(next_) + 1;
     const auto cc = read("(11I5,F10.0,I5,I2)", "control card");
     const char* names[] = {"NBLADE", "IAERO", "NCOLL", "ICONV", "IMECH", "NHARM", "ITERF", "IVEC"};
     for (int i = 0; i < 8; ++i) take(names[i], cc[i]);
@@ -306,37 +254,6 @@ void CardReader::read_coefficient_cards()
     }
 }
 
-// IBLADE = 3 with IAERO = 3, per strip j = 1..NSTRIP: N x (2I5, 4F15.0) J,
-// R, SCFA(J,R), SCMA(J,R), then N x: J, R, SCFQ(J,R), SCMQ(J,R); J is the
-// strip's, each R once per block.
-void CardReader::read_strip_coefficient_cards()
-{
-    if (iaero_ != 3) return;
-    const std::string of = " of " + std::to_string(n_);
-    for (int j = 1; j <= nstrip_; ++j)
-        for (int b = 0; b < 2; ++b) {
-            const std::string kind = b == 0 ? "SCFA/SCMA" : "SCFQ/SCMQ";
-            std::map<long long, int> phase_line;
-            for (int c = 0; c < n_; ++c) {
-                const auto co = read("(2I5,4F15.0)",
-                                     "strip " + std::to_string(j) + " " + kind + " card " +
-                                         std::to_string(c + 1) + of);
-                const long long jj = card_integer(co[0], "J", j, j, " (this strip's cards)", false);
-                const long long r = card_integer(co[1], "R", 1, n_, " (NBLADE)", false);
-                if (phase_line.count(r))
-                    throw nml::Error(co[1].pos,
-                                     "R = " + std::to_string(r) + " repeats the " + kind +
-                                         " card of line " + std::to_string(phase_line[r]) +
-                                         "; allowed one card per phase r = 1.." +
-                                         std::to_string(n_));
-                phase_line[r] = static_cast<int>(next_);
-                const int k = static_cast<int>(jj), l = static_cast<int>(r);
-                take_complex(b == 0 ? "SCFA" : "SCFQ", co[2], co[3], k, l);
-                take_complex(b == 0 ? "SCMA" : "SCMQ", co[4], co[5], k, l);
-            }
-        }
-}
-
 // ASUP cards (2I5, 6F10.0): K, L, ASUP(K,L), ASUP(K,L+1), ... ASUP(K,L+5).
 void CardReader::read_asup_cards()
 {
@@ -388,75 +305,6 @@ void CardReader::read_fnd_cards()
     }
 }
 
-// Cards holding an index (and a second one) and values: count cards of
-// format, each (first, [second,] names...) at most once.
-void CardReader::read_indexed(const char* format, const std::string& what, long long count,
-                              const char* first, long long first_hi, const char* second,
-                              long long second_hi, const std::vector<std::string>& names)
-{
-    std::map<std::pair<long long, long long>, int> seen;
-    const std::string of = " of " + std::to_string(count);
-    for (long long c = 0; c < count; ++c) {
-        const auto f = read(format, what + " card " + std::to_string(c + 1) + of);
-        const long long k = card_integer(f[0], first, 1, first_hi, "", false);
-        const long long l = second ? card_integer(f[1], second, 1, second_hi, "", false) : 0;
-        if (seen.count({k, l}))
-            throw nml::Error(f[0].pos,
-                             what + " card for " + first + " = " + std::to_string(k) +
-                                 (second ? std::string(", ") + second + " = " + std::to_string(l)
-                                         : std::string()) +
-                                 " repeats the card of line " + std::to_string(seen[{k, l}]) +
-                                 "; allowed one card each");
-        seen[{k, l}] = static_cast<int>(next_);
-        const std::size_t v0 = second ? 2 : 1;
-        for (std::size_t i = 0; i < names.size(); ++i)
-            take(names[i], f[v0 + i], static_cast<int>(k), static_cast<int>(l));
-    }
-}
-
-// IBLADE = 3 with IFORCE = 1: NMODE modal-force cards (I5, 2F15.0): M,
-// FEXCM(M) re, im; each mode once, any order (both parts blank: not given).
-void CardReader::read_modal_force_cards()
-{
-    std::map<long long, int> seen;
-    const std::string of = " of " + std::to_string(nmode_);
-    for (int c = 0; c < nmode_; ++c) {
-        const auto f = read("(I5,2F15.0)", "modal-force card " + std::to_string(c + 1) + of);
-        const long long m = card_integer(f[0], "M", 1, nmode_, " (NMODE)", false);
-        if (seen.count(m))
-            throw nml::Error(f[0].pos,
-                             "M = " + std::to_string(m) + " repeats the modal-force card of line " +
-                                 std::to_string(seen[m]) +
-                                 "; allowed one modal-force card per mode");
-        seen[m] = static_cast<int>(next_);
-        take_complex("FEXCM", f[1], f[2], static_cast<int>(m));
-    }
-}
-
-// IBLADE = 3 (namelist/README.md): the strip-model card (4I5) NSTRIP, NMODE,
-// NSCARD, NMCARD; NSTRIP strip cards (I5, 8F8.0); NMODE mode cards (I5,
-// 2F10.0); with IFORCE = 1 NMODE modal-force cards (I5, 2F15.0); NSCARD shape
-// cards (2I5, 2F15.0); NMCARD blade-mode cards (2I5, 2F10.0).
-void CardReader::read_strip_cards()
-{
-    if (iblade_ != 3) return;
-    const auto sm = read("(4I5)", "strip-model card");
-    take("NSTRIP", sm[0]);
-    take("NMODE", sm[1]);
-    nstrip_ = static_cast<int>(card_integer(sm[0], "NSTRIP", 1, max_strips, "", false));
-    nmode_ = static_cast<int>(card_integer(sm[1], "NMODE", 1, max_modes, "", false));
-    const long long nscard =
-        card_integer(sm[2], "NSCARD", 0, static_cast<long long>(nstrip_) * nmode_, "", true);
-    const long long nmcard =
-        card_integer(sm[3], "NMCARD", 0, static_cast<long long>(n_) * nmode_, "", true);
-    read_indexed("(I5,8F8.0)", "strip", nstrip_, "J", nstrip_, nullptr, 0,
-                 {"SDR", "SCHORD", "SRHO", "SSOVERC", "SSTAGGR", "SMACH", "SRFREQ", "SETA"});
-    read_indexed("(I5,2F10.0)", "mode", nmode_, "M", nmode_, nullptr, 0, {"FMODE", "GMASS"});
-    if (iforce_ == 1) read_modal_force_cards();
-    read_indexed("(2I5,2F15.0)", "shape", nscard, "J", nstrip_, "M", nmode_, {"QMODE", "AMODE"});
-    read_indexed("(2I5,2F10.0)", "blade-mode", nmcard, "K", n_, "M", nmode_, {"GAMMAM", "DPIM"});
-}
-
 void CardReader::read_all(CaseInput& in)
 {
     in_ = &in;
@@ -480,13 +328,13 @@ std::vector<nml::Error> with_card(const CardReader& rd, const std::vector<nml::E
     return out;
 }
 
-}  // namespace
+}  // namespace card_detail
 
 Case card_case(const std::vector<std::string>& lines, std::size_t control, const std::string& file,
-               int number, const std::string& title, const Pos& where, const DeckOptions& options,
-               std::size_t* next)
+               int number, const std::string& title, const nml::Pos& where,
+               const DeckOptions& options, std::size_t* next)
 {
-    CardReader rd(lines, control, file, number, title);
+    card_detail::CardReader rd(lines, control, file, number, title);
     CaseInput in;
     in.number = number;
     in.title = title;
@@ -496,7 +344,7 @@ Case card_case(const std::vector<std::string>& lines, std::size_t control, const
     try {
         rd.read_all(in);
     } catch (const DeckErrors& e) {
-        throw DeckErrors(with_card(rd, e.errors), false);
+        throw DeckErrors(card_detail::with_card(rd, e.errors), false);
     } catch (const nml::Error& e) {
         throw rd.on_card(e);
     }

@@ -48,8 +48,9 @@ bool Builder::check_nblade()
 // The "(NBLADE = 12)" that follows an index's range in a message.
 std::string count_note(const std::string& index, const IndexCounts& n)
 {
-    if (index == "j") return " (NSTRIP = " + std::to_string(n.nstrip) + ")";
-    if (index == "m") return " (NMODE = " + std::to_string(n.nmode) + ")";
+    auto at = [](int line) { return line > 0 ? ", line " + std::to_string(line) : std::string(); };
+    if (index == "j") return " (NSTRIP = " + std::to_string(n.nstrip) + at(n.nstrip_line) + ")";
+    if (index == "m") return " (NMODE = " + std::to_string(n.nmode) + at(n.nmode_line) + ")";
     return " (NBLADE = " + std::to_string(n.nblade) + ")";
 }
 
@@ -205,36 +206,6 @@ void Builder::check_required()
         bad_.add(in_.missing_at,
                  "ASUP is missing (required when IMECH = 3: at least one ASUP(k,l); entries "
                  "not given are zero); allowed ASUP(k,l) finite");
-}
-
-// SWEEP: its range variables, their values, and a swept variable the case uses.
-void Builder::check_sweep()
-{
-    const std::string& sweep = *sweep_;
-    const std::string why = "required when SWEEP = '" + sweep + "'";
-    for (const char* v : {"SWFROM", "SWTO", "NSWEEP"}) need(v, why);
-    for (const char* v : {"SWFROM", "SWTO"}) {
-        if (!has(v)) continue;
-        const double x = number(value(v));
-        if (!in_range(x, sweep_range(sweep)))
-            bad_.add(value(v).pos,
-                     std::string(v) + " = " + real_text(x) +
-                         " is outside the range of the swept variable " + sweep + "; allowed " +
-                         sweep_allowed_text(sweep));
-    }
-    if (!iaero_ || !nmc_) return;
-    std::vector<std::string> usable = {"FREF"};
-    if (*iaero_ > 0) usable.insert(usable.end(), {"RFREQ", "AMU"});
-    if (*iaero_ == 1 || *iaero_ == 3) usable.push_back("ETA");
-    if (*iaero_ == 1) usable.insert(usable.end(), {"MACH", "SOVERC", "STAGGR"});
-    if (*nmc_ > 0) usable.push_back("SIGMAF");
-    if (*nmc_ == 0) usable.push_back(gscale_sweep);  // Monte Carlo replaces GAMMA
-    if (std::find(usable.begin(), usable.end(), sweep) != usable.end()) return;
-    std::string list;
-    for (const std::string& u : usable) list += (list.empty() ? "" : ", ") + u;
-    bad_.add(value("SWEEP").pos,
-             "SWEEP = '" + sweep + "' has no effect when IAERO = " + std::to_string(*iaero_) +
-                 " and NMC = " + std::to_string(*nmc_) + "; allowed one of " + list + " or blank");
 }
 
 // Study inputs that do nothing or contradict each other.
@@ -395,9 +366,11 @@ Case Builder::build()
     counts_ = {n_, max_strips, max_modes};
     for (const char* count : {"NSTRIP", "NMODE"})
         for (const GivenValue& g : in_.given)
-            if (g.name == count && !rejected_.count(&g) && g.k == 0)
-                (std::string(count) == "NSTRIP" ? counts_.nstrip : counts_.nmode) =
-                    static_cast<int>(g.value.i);
+            if (g.name == count && !rejected_.count(&g) && g.k == 0) {
+                const bool strips = std::string(count) == "NSTRIP";
+                (strips ? counts_.nstrip : counts_.nmode) = static_cast<int>(g.value.i);
+                (strips ? counts_.nstrip_line : counts_.nmode_line) = g.value.pos.line;
+            }
     check_indices();
     check_lists();
     iaero_ = known("IAERO");

@@ -101,18 +101,21 @@ void Builder::check_strip_model()
                     break;
                 }
     }
-    if (!sweep_ || sweep_->empty()) return;
+    if (!sweep_ || sweep_->empty() || !iaero_ || !nmc_) return;
+    // MACH scales SMACH (IAERO = 1 only: check_sweep refuses it otherwise).
     const bool eta = *sweep_ == "ETA";
-    const bool mach = *sweep_ == "MACH" && vec_.count("SMACH") &&
-        !vec_.at("SMACH").count(counts_.nstrip);
-    if (eta || mach || (*sweep_ == "MACH" && !vec_.count("SMACH")))
-        bad_.add(value("SWEEP").pos,
-                 "SWEEP = '" + *sweep_ + "' with IBLADE = 3: " +
-                     (eta ? std::string("the mode shapes twist about each strip's own axis")
-                          : std::string("MACH scales every SMACH by its ratio to "
-                                        "SMACH(NSTRIP), which is 0")) +
-                     "; allowed RFREQ, SOVERC, MACH (SMACH(NSTRIP) > 0), STAGGR, AMU, FREF, "
-                     "SIGMAF");
+    const bool mach = *sweep_ == "MACH" && *iaero_ == 1 &&
+        (!vec_.count("SMACH") || !vec_.at("SMACH").count(counts_.nstrip));
+    if (!eta && !mach) return;
+    std::string list;
+    for (const std::string& u : usable_sweeps(*iaero_, *nmc_, true))
+        list += (list.empty() ? "" : ", ") + u + (u == "MACH" ? " (SMACH(NSTRIP) > 0)" : "");
+    bad_.add(value("SWEEP").pos,
+             "SWEEP = '" + *sweep_ + "' with IBLADE = 3: " +
+                 (eta ? std::string("the mode shapes twist about each strip's own axis")
+                      : std::string("MACH scales every SMACH by its ratio to "
+                                    "SMACH(NSTRIP), which is 0")) +
+                 "; allowed one of " + list + " or blank");
 }
 
 // IBLADE = 3: SCFA .. SCMQ(j,r) for every strip and phase with IAERO = 3,

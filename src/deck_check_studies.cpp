@@ -1,14 +1,75 @@
-// Rules between variables of the design studies, checked on the built Case
-// (deck.hpp study_cross_checks): the arrangement search (IARR, NARR) and the
+// Rules between variables of the design studies: the variables a sweep can
+// follow (the case builder's check_sweep), and, checked on the built Case
+// (deck.hpp study_cross_checks), the arrangement search (IARR, NARR) and the
 // intentional-mistuning sweep SWEEP = 'GSCALE' (docs/theory.md §7.2, §8.4).
 // Fails: each violation as "NAME = value what; allowed ...", at NAME's
 // position in the deck (the card's field, or the group's end when not given).
 #include "deck.hpp"
+#include "deck_builder.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace mistflut {
+
+namespace deck_detail {
+
+// The variables a sweep can follow: FREF; RFREQ, AMU with aerodynamics; ETA
+// with IAERO = 1, 3 (not on strips: their own axes); the cascade MACH, SOVERC,
+// STAGGR with Smith's routine only (supplied coefficients do not depend on
+// them); SIGMAF with NMC > 0, GSCALE (GAMMA) with NMC = 0 and IBLADE 1, 2.
+std::vector<std::string> usable_sweeps(int iaero, int nmc, bool strips)
+{
+    std::vector<std::string> usable = {"FREF"};
+    if (iaero > 0) usable.insert(usable.end(), {"RFREQ", "AMU"});
+    if (!strips && (iaero == 1 || iaero == 3)) usable.push_back("ETA");
+    if (iaero == 1) usable.insert(usable.end(), {"MACH", "SOVERC", "STAGGR"});
+    if (nmc > 0) usable.push_back("SIGMAF");
+    if (nmc == 0 && !strips) usable.push_back(gscale_sweep);  // Monte Carlo replaces GAMMA
+    return usable;
+}
+
+// SWEEP: its range variables, their values, and a swept variable the case uses.
+void Builder::check_sweep()
+{
+    const std::string& sweep = *sweep_;
+    const std::string why = "required when SWEEP = '" + sweep + "'";
+    for (const char* v : {"SWFROM", "SWTO", "NSWEEP"}) need(v, why);
+    for (const char* v : {"SWFROM", "SWTO"}) {
+        if (!has(v)) continue;
+        const double x = number(value(v));
+        if (!in_range(x, sweep_range(sweep)))
+            bad_.add(value(v).pos,
+                     std::string(v) + " = " + real_text(x) +
+                         " is outside the range of the swept variable " + sweep + "; allowed " +
+                         sweep_allowed_text(sweep));
+    }
+    if (!iaero_ || !nmc_) return;
+    const bool strips = iblade_ && *iblade_ == 3;
+    if (strips && sweep == "ETA") return;  // check_strip_model says why
+    const std::vector<std::string> usable = usable_sweeps(*iaero_, *nmc_, strips);
+    if (std::find(usable.begin(), usable.end(), sweep) != usable.end()) return;
+    std::string list;
+    for (const std::string& u : usable) list += (list.empty() ? "" : ", ") + u;
+    const bool cascade = sweep == "MACH" || sweep == "SOVERC" || sweep == "STAGGR";
+    std::string effect = " has no effect when IAERO = " + std::to_string(*iaero_) +
+        " and NMC = " + std::to_string(*nmc_);
+    if (cascade && (*iaero_ == 2 || *iaero_ == 3))
+        effect = " has no effect when IAERO = " + std::to_string(*iaero_) +
+            ": the supplied coefficients (" +
+            (*iaero_ == 2 ? "CMETA"
+                 : strips ? "SCFA .. SCMQ"
+                          : "CFA .. CMQ") +
+            ") do not depend on " + sweep;
+    if (strips && sweep == gscale_sweep)
+        effect =
+            " has no effect when IBLADE = 3: GSCALE scales GAMMA, and a modal blade is "
+            "mistuned by GAMMAM";
+    bad_.add(value("SWEEP").pos,
+             "SWEEP = '" + sweep + "'" + effect + "; allowed one of " + list + " or blank");
+}
+
+}  // namespace deck_detail
 
 namespace {
 
