@@ -10,6 +10,7 @@
 // The goal: the first under 1 % of the second. Every rank runs the
 // loops: rank 0 broadcasts each loop's item count, the others follow until 0.
 #include "analysis.hpp"
+#include "bench_cases.hpp"
 #include "distributed.hpp"
 #include "parallel.hpp"
 #include "studies.hpp"
@@ -24,7 +25,6 @@ using namespace mistflut;
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 constexpr int items_per_loop = 2000;
 
 // items results of a sample's size, through every rank; rank 0 only
@@ -67,22 +67,7 @@ BENCHMARK(BM_round_trip)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_monte_carlo_sample(benchmark::State& state)
 {
-    Case c;
-    c.number = 1;
-    c.nblade = 38;
-    c.fref_hz = 1098.0;
-    c.iaero = 2;
-    c.rfreq = 1.79;
-    c.amu = 0.76;
-    c.gamma.assign(38, 0.0);
-    c.dpi.assign(38, 0.002);
-    c.jrat.assign(38, 1.0);
-    for (int r = 1; r <= 38; ++r) {
-        const double b = 2.0 * pi * r / 38;
-        c.cmeta.push_back(cplx(-0.2 + 0.1 * std::cos(b), -0.15 + 0.1 * std::sin(b)));
-    }
-    c.nmc = 50;
-    c.sigmaf = 0.01;
+    const Case c = mistflut_bench::tp125_like(50);
     const CaseResult base = analyse_case(c);
     for (auto _ : state) {
         // Inside a local loop, so the samples stay on this rank and thread.

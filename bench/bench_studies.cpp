@@ -9,6 +9,7 @@
 // issue's figure is p-k at most 5 times the report form; the label gives
 // the p-k iterations.
 #include "analysis.hpp"
+#include "bench_cases.hpp"
 #include "deck.hpp"
 #include "studies.hpp"
 
@@ -20,31 +21,9 @@
 #include <string>
 
 using namespace mistflut;
+using mistflut_bench::tp125_like;
 
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
-
-Case tp125_like(int nmc)
-{
-    Case c;
-    c.number = 1;
-    c.nblade = 38;
-    c.fref_hz = 1098.0;
-    c.iaero = 2;
-    c.rfreq = 1.79;
-    c.amu = 0.76;
-    c.gamma.assign(38, 0.0);
-    c.dpi.assign(38, 0.002);
-    c.jrat.assign(38, 1.0);
-    for (int r = 1; r <= 38; ++r) {
-        const double b = 2.0 * pi * r / 38;
-        c.cmeta.push_back(cplx(-0.2 + 0.1 * std::cos(b), -0.15 + 0.1 * std::sin(b)));
-    }
-    c.nmc = nmc;
-    c.sigmaf = 0.01;
-    return c;
-}
 
 void BM_bare_zgeev(benchmark::State& state)
 {

@@ -146,6 +146,21 @@ TEST(PkMethod, IsolatedLimitIsTheTypicalSectionPk)
     }
 }
 
+namespace {
+
+// Sample i (0-based) of a Monte Carlo written out as a case of its own: the
+// same draws as studies.cpp (sample_normals of stream i + 1) turned into
+// frequency departures gamma_k = (1 + SIGMAF z_k)^2 - 1.
+Case monte_carlo_sample_case(const Case& c, int i)
+{
+    Case s = c;
+    const std::vector<double> z = sample_normals(c.iseed, i + 1, c.nblade);
+    for (int k = 0; k < c.nblade; ++k) s.gamma[k] = std::pow(1.0 + c.sigmaf * z[k], 2) - 1.0;
+    return s;
+}
+
+}  // namespace
+
 // Expected: the Monte Carlo with IPK = 1 takes, for each sample, the least
 // stable consistent mode of that sample's rotor: the same as analyse_case of
 // the sample's case written out here (same draws, sample_normals), to 1e-12.
@@ -158,9 +173,7 @@ TEST(PkMethod, MonteCarloSamplesAreConsistentCases)
     const CaseResult base = analyse_case(c);
     const MonteCarloResult mc = monte_carlo(c, base, 1);
     for (int i = 0; i < c.nmc; ++i) {
-        Case s = c;
-        const std::vector<double> z = sample_normals(c.iseed, i + 1, c.nblade);
-        for (int k = 0; k < c.nblade; ++k) s.gamma[k] = std::pow(1.0 + c.sigmaf * z[k], 2) - 1.0;
+        const Case s = monte_carlo_sample_case(c, i);
         const CaseResult rs = analyse_case(s);
         const FlutterMode& m = rs.eigen.modes.front();
         EXPECT_NEAR(mc.samples[i].min_damping, m.p.imag(), 1e-12);
@@ -356,9 +369,7 @@ TEST(PkMethod, MonteCarloSamplesAreFixedPoints)
     const CaseResult base = analyse_case(c);
     const MonteCarloResult mc = monte_carlo(c, base, 1);
     for (int i = 0; i < c.nmc; ++i) {
-        Case s = c;
-        const std::vector<double> z = sample_normals(c.iseed, i + 1, c.nblade);
-        for (int k = 0; k < c.nblade; ++k) s.gamma[k] = std::pow(1.0 + c.sigmaf * z[k], 2) - 1.0;
+        const Case s = monte_carlo_sample_case(c, i);
         const CaseResult rs = analyse_case(s);
         const FlutterMode& m = rs.eigen.modes.front();
         EXPECT_NEAR(mc.samples[i].min_damping, m.p.imag(), 1e-12);
