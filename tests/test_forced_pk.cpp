@@ -341,3 +341,33 @@ TEST(ForcedPk, OneStripTwistModeIsTheTorsionBladeWithHeldSpeed)
     // The same search on the same numbers (to the assemblies' rounding).
     EXPECT_LT(rel(a.worst.amp.af, b.worst.amp.af), 1e-6);
 }
+
+// (6) A held-speed Monte Carlo sample is the deck of that sample's blades:
+// sample i's departures gamma_k = (1 + SIGMAF z_k)^2 - 1 with z =
+// sample_normals(ISEED, i + 1, N) (the draws forced_study.cpp documents),
+// written into the deck as GAMMA(k) with NMC = 0, give the same AF, blade and
+// peak frequency. The two routes share only the interpolated loads' method:
+// the sample goes through SampleSystem's split Z = D (Mbar + A) + S (Mbar + A),
+// the deck through the case's own assembly, and the sample's loads are
+// interpolated over the band widened by 5 SIGMAF. So they agree to the two
+// interpolations' stated bounds (1e-6 of the largest load) times the
+// response's sensitivity near a peak, taken as 1e3 (a lightly damped peak's
+// amplitude moves by 1/(2 zeta) ~ 1e2-1e3 times a relative change of the
+// dynamic matrix): 1e-3 relative on AF and 1e-5 on the frequency ratio.
+TEST(ForcedPk, MonteCarloSampleIsTheDeckOfItsBlades)
+{
+    const Case c = torsion_case(" NMC = 3, SIGMAF = 0.02, ISEED = 5,");
+    const ForcedStudy st = forced_study(c, analyse_case(c), 1);
+    ASSERT_EQ(st.monte_carlo.samples.size(), 3u);
+    for (int i = 0; i < 3; ++i) {
+        Case s = c;
+        s.nmc = 0;
+        const std::vector<double> z = sample_normals(c.iseed, i + 1, c.nblade);
+        for (int k = 0; k < c.nblade; ++k) s.gamma[k] = std::pow(1.0 + c.sigmaf * z[k], 2) - 1.0;
+        const ForcedStudy d = forced_study(s, analyse_case(s), 1);
+        const Amplification& a = st.monte_carlo.samples[i];
+        EXPECT_NEAR(a.af, d.deck.amp.af, 1e-3 * d.deck.amp.af) << "sample " << i + 1;
+        EXPECT_EQ(a.blade, d.deck.amp.blade) << "sample " << i + 1;
+        EXPECT_NEAR(a.freq_hz, d.deck.amp.freq_hz, 1e-5 * d.deck.amp.freq_hz) << "sample " << i + 1;
+    }
+}
