@@ -124,7 +124,8 @@ static std::string summary(const Case& c, const CaseResult& r)
     if (c.sweep.empty())
         s += printf_string("  VERDICT: %s (%d OF %d EIGENVALUES WITH IM P < 0)\n",
                            unstable ? "FLUTTER" : "STABLE", unstable,
-                           static_cast<int>(r.eigen.modes.size()));
+                           static_cast<int>(r.eigen.modes.size())) +
+            pk_verdict_caveat(c);
     return s;
 }
 
@@ -244,7 +245,7 @@ static std::string swept_verdict(const Case& c, const SweepResult& sw)
         " BOUNDAR%s\n",
         c.sweep.c_str(), fortran_e(c.swfrom, 13, 6).c_str(), fortran_e(c.swto, 13, 6).c_str(),
         sigmaf ? ", MONTE CARLO MEANS" : "", static_cast<int>(nb), nb == 1 ? "Y" : "IES");
-    return s;
+    return s + pk_verdict_caveat(c);
 }
 
 static std::string monte_carlo_section(const Case& c, const MonteCarloResult& m)

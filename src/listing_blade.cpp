@@ -126,4 +126,14 @@ std::string pk_note(const Case& c)
         " RFREQ MODE = RFREQ RE SQRT(1+P)); - : REPORT FORM.\n";
 }
 
+std::string pk_verdict_caveat(const Case& c)
+{
+    if (c.ipk != 1 || c.npk == 0) return "";
+    const std::string which = c.npk == 1 ? "MODE WAS" : "MODES WERE";
+    return "  (IPK = 1, NPK = " + std::to_string(c.npk) + ": ONLY THE REPORT FORM'S " +
+        std::to_string(c.npk) + " LEAST STABLE " + which +
+        " MADE CONSISTENT; ANOTHER MODE MAY BE LESS STABLE AT ITS OWN\n"
+        "   FREQUENCY. NPK = 0 MAKES EVERY MODE CONSISTENT.)\n";
+}
+
 }  // namespace mistflut

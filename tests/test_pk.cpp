@@ -6,6 +6,7 @@
 #include "analysis.hpp"
 #include "deck.hpp"
 #include "flutter.hpp"
+#include "listing.hpp"
 #include "pk.hpp"
 #include "studies.hpp"
 
@@ -15,6 +16,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 using namespace mistflut;
 
@@ -400,4 +403,36 @@ TEST(PkMethod, MistunedTp125SampleIsAFixedPoint)
     ASSERT_GT(m.pk_iterations, 0);
     expect_fixed_point(c, m);
     EXPECT_NEAR(m.p.imag(), 0.03735891936, 1e-9);  // the deck run's sample 85
+}
+
+// Expected: TP125 tuned (reference_cases/fig09_tp125.nml) with IPK = 1. With
+// NPK = 0 every report-form mode is made consistent, the one NPK = 1 follows
+// among them (AllModesAndLeastStableAgree above), so NPK = 0's least damping is at most
+// NPK = 1's: a minimum over a superset (exact, up to the 1e-10 settling of
+// the shared mode). At TP125 it is lower and below zero (consistent modes
+// near 1133 and 1140 Hz flutter, Im p about -0.008 and -0.005), while NPK =
+// 1's mode, the report form's least stable (ND -7), settles stable: NPK = 1
+// is no verdict on its own, and the listing says so under its verdict (and
+// not with NPK = 0).
+TEST(PkMethod, OneModeIsNoVerdictAtTp125)
+{
+    const std::string path = std::string(MF_SOURCE_DIR) + "/reference_cases/fig09_tp125.nml";
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    Case one = read_deck(text.str(), path, 1).at(0);
+    one.ipk = 1;
+    one.npk = 1;
+    Case all = one;
+    all.npk = 0;
+    const CaseResult r1 = analyse_case(one), r0 = analyse_case(all);
+    const double least1 = r1.eigen.modes.front().p.imag();
+    const double least0 = r0.eigen.modes.front().p.imag();
+    EXPECT_LE(least0, least1 + 1e-9);
+    EXPECT_GT(least1, 0.0);
+    EXPECT_LT(least0, 0.0);
+    const std::string caveat = "ONLY THE REPORT FORM'S 1 LEAST STABLE MODE WAS MADE CONSISTENT";
+    EXPECT_NE(case_listing(one, r1).find(caveat), std::string::npos);
+    EXPECT_EQ(case_listing(all, r0).find("LEAST STABLE MODE WAS MADE CONSISTENT"),
+              std::string::npos);
 }
