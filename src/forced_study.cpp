@@ -208,6 +208,7 @@ WorstCase worst_case(const Case& c, const CaseResult& base, double tuned_amp,
 ForcedStudy forced_study(const Case& c, const CaseResult& base, int nthreads)
 {
     ForcedStudy st;
+    if (!base.eigen.modes.empty()) st.least_damping = base.eigen.modes.front().p.imag();
     st.deck = forced_response(c, base, nullptr, nthreads);
     const FrequencyLoads* loads = st.deck.loads.get();  // IPK = 1
     const double tuned = st.deck.tuned.peak.amp;

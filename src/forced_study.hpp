@@ -45,6 +45,10 @@ struct ForcedStudy {
     ForcedMonteCarlo monte_carlo;
     bool have_worst = false;
     WorstCase worst;
+    // The deck's least damping Im p (the case's eigenvalues; with IPK = 1
+    // its consistent modes): below zero the rotor flutters, and a forced
+    // response has no steady state.
+    double least_damping = 0.0;
 };
 
 // IPK = 1: loads (the deck's forced response's) make every sample's system the

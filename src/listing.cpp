@@ -301,7 +301,8 @@ std::string studies_listing(const Case& c, const Studies& st)
         s += least_line("CONSISTENT", least_stable(it.consistent));
         s += eigen_section(c, it.consistent);
     }
-    if (st.forced) s += forced_listing(c, *st.forced);
+    if (st.forced)
+        s += forced_listing(c, *st.forced, st.have_monte_carlo ? &st.monte_carlo : nullptr);
     return s;
 }
 

@@ -193,10 +193,33 @@ std::string forced_echo(const Case& c)
     return s;
 }
 
-std::string forced_listing(const Case& c, const ForcedStudy& st)
+// A forced response of a rotor that flutters solves the equations but is no
+// steady state (the free unstable mode grows without the excitation): said
+// for the deck, and counted for the Monte Carlo from the flutter Monte Carlo
+// of the same samples.
+std::string flutter_caveat(const ForcedStudy& st, const MonteCarloResult* flutter_mc)
+{
+    std::string s;
+    if (st.least_damping < 0.0)
+        s += printf_string(
+            "  THE ROTOR FLUTTERS (LEAST IM P = %s < 0): ITS FORCED RESPONSE HAS NO STEADY STATE;"
+            " AF IS THAT OF THE EQUATIONS ONLY\n",
+            fe(st.least_damping, 12, 4).c_str());
+    if (!st.have_monte_carlo || !flutter_mc) return s;
+    const int fluttering = flutter_mc->unstable;
+    if (fluttering > 0)
+        s += printf_string(
+            "  %d OF %d MONTE CARLO SAMPLES FLUTTER (FLUTTER MONTE CARLO, SAME STREAMS): THEIR AF"
+            " IS NO STEADY-STATE AMPLIFICATION\n",
+            fluttering, static_cast<int>(flutter_mc->samples.size()));
+    return s;
+}
+
+std::string forced_listing(const Case& c, const ForcedStudy& st, const MonteCarloResult* flutter_mc)
 {
     std::string s = deck_section(c, st.deck);
     if (st.have_monte_carlo) s += monte_carlo_section(c, st.monte_carlo);
+    s += flutter_caveat(st, flutter_mc);
     if (st.have_worst) s += worst_section(c, st.worst);
     return s;
 }

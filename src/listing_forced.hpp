@@ -4,6 +4,7 @@
 #pragma once
 
 #include "forced_study.hpp"
+#include "studies.hpp"
 
 #include <map>
 #include <string>
@@ -16,7 +17,10 @@ std::string forced_echo(const Case& c);
 // FORCED RESPONSE (per blade: peak amplitude, frequency, phase; tuned peak;
 // AF; Whitehead's bound), then its Monte Carlo and worst-case sections as
 // asked. Throws NumericalFailure on a value that is not finite.
-std::string forced_listing(const Case& c, const ForcedStudy& st);
+// flutter_mc: the case's flutter Monte Carlo (the same streams as the forced
+// one), whose fluttering samples the forced section counts; or null.
+std::string forced_listing(const Case& c, const ForcedStudy& st,
+                           const MonteCarloResult* flutter_mc = nullptr);
 
 // caseNN_forced.csv (freq_hz,blade,amp,phase_deg; NFRF frequencies per blade,
 // blade 0 the tuned rotor's travelling wave) and caseNN_amplification.csv

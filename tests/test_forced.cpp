@@ -397,3 +397,38 @@ TEST(Forced, DeckRulesAndBothForms)
     EXPECT_EQ(k.frto_hz, 110.0);
     EXPECT_EQ(k.nfrf, 20);
 }
+
+// Expected: a rotor that flutters has no steady forced response, and the
+// listing says so. Phase r = 1's supplied C_M is given Im C_M = +0.05 (Im p
+// takes the sign of -Im C_M: docs/theory.md §2.7) with a loss factor 0.001
+// below its aerodynamic share (mu/lam^2) 0.05 = 0.0025, so the flutter
+// analysis (an independent route: the eigenvalues) finds Im p < 0; the
+// forced section must then carry the caveat, and with NMC = 4 samples of
+// SIGMAF 1e-3 (each still fluttering) count exactly the flutter Monte
+// Carlo's unstable samples. The stable rotor of cmeta_case has neither line.
+TEST(Forced, FlutteringRotorHasNoSteadyStateAndSaysSo)
+{
+    Case c = cmeta_case(6, 0.001);
+    c.cmeta[0] = cplx(-0.2, 0.05);
+    c.nmc = 4;
+    c.sigmaf = 1e-3;
+    const CaseResult base = analyse_case(c);
+    ASSERT_LT(base.eigen.modes.front().p.imag(), 0.0);
+    const MonteCarloResult mc = monte_carlo(c, base, 1);
+    const ForcedStudy st = forced_study(c, base, 1);
+    EXPECT_DOUBLE_EQ(st.least_damping, base.eigen.modes.front().p.imag());
+    const std::string text = forced_listing(c, st, &mc);
+    EXPECT_NE(text.find("THE ROTOR FLUTTERS"), std::string::npos);
+    EXPECT_GT(mc.unstable, 0);
+    EXPECT_NE(text.find(std::to_string(mc.unstable) + " OF 4 MONTE CARLO SAMPLES FLUTTER"),
+              std::string::npos);
+
+    Case s = cmeta_case(6, 0.01);
+    s.nmc = 4;
+    s.sigmaf = 1e-3;
+    const CaseResult sb = analyse_case(s);
+    ASSERT_GT(sb.eigen.modes.front().p.imag(), 0.0);
+    const MonteCarloResult smc = monte_carlo(s, sb, 1);
+    const std::string calm = forced_listing(s, forced_study(s, sb, 1), &smc);
+    EXPECT_EQ(calm.find("FLUTTER"), std::string::npos);
+}
