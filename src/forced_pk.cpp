@@ -12,6 +12,7 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <utility>
 
 namespace mistflut {
 
@@ -71,14 +72,11 @@ std::vector<cplx> product(std::size_t d, const std::vector<cplx>& a, const std::
     return p;
 }
 
-}  // namespace
-
-void series_at(const PiecewiseSeries& p, double omega, std::vector<cplx>& value,
+// Adds panel s's value at omega (and its slope) to value (and slope); an empty
+// value is taken as zeros.
+void add_panel(const ChebyshevSeries& s, double omega, std::vector<cplx>& value,
                std::vector<cplx>* slope)
 {
-    std::size_t at = 0;
-    while (at + 1 < p.panels.size() && omega > p.panels[at].hi) ++at;
-    const ChebyshevSeries& s = p.panels[at];
     const std::size_t n = s.coef.size(), size = s.coef[0].size();
     const double width = s.hi - s.lo;
     const double q = std::min(1.0, std::max(0.0, (omega - s.lo) / width));
@@ -94,13 +92,29 @@ void series_at(const PiecewiseSeries& p, double omega, std::vector<cplx>& value,
     for (std::size_t j = 2; j <= n; ++j) u[j] = 2.0 * x * u[j - 1] - u[j - 2];
     if (domega_dx > 0.0)
         for (std::size_t j = 1; j < n; ++j) dt[j] = static_cast<double>(j) * u[j - 1] / domega_dx;
-    value.assign(size, cplx(0.0, 0.0));
-    if (slope) slope->assign(size, cplx(0.0, 0.0));
+    if (value.empty()) value.assign(size, cplx(0.0, 0.0));
+    if (slope && slope->empty()) slope->assign(size, cplx(0.0, 0.0));
     for (std::size_t j = 0; j < n; ++j)
         for (std::size_t e = 0; e < size; ++e) {
             value[e] += t[j] * s.coef[j][e];
             if (slope) (*slope)[e] += dt[j] * s.coef[j][e];
         }
+}
+
+}  // namespace
+
+void series_at(const PiecewiseSeries& p, double omega, std::vector<cplx>& value,
+               std::vector<cplx>* slope)
+{
+    value.clear();
+    if (slope) slope->clear();
+    for (std::size_t first = 0, end = 0; first < p.panels.size(); first = end) {
+        end = first + 1;  // the term's panels are [first, end)
+        while (end < p.panels.size() && p.panels[end].term == p.panels[first].term) ++end;
+        std::size_t at = first;
+        while (at + 1 < end && omega > p.panels[at].hi) ++at;
+        add_panel(p.panels[at], omega, value, slope);
+    }
 }
 
 PiecewiseSeries series_times(const std::vector<cplx>& m, const PiecewiseSeries& s)
@@ -114,25 +128,19 @@ PiecewiseSeries series_times(const std::vector<cplx>& m, const PiecewiseSeries& 
     return out;
 }
 
-std::vector<double> resonance_crossings(const Case& c, double lo, double hi)
+namespace {
+
+// The crossings in (lo, hi) of the cascades (functions of the frequency ratio)
+// of an N-blade row, ascending, those closer than 1e-9 relative one.
+std::vector<double> crossings_of(const std::vector<std::function<Cascade(double)>>& cascades,
+                                 int nblade, double lo, double hi)
 {
-    std::vector<std::function<Cascade(double)>> cascades;
-    if (c.iblade == 3) {
-        for (int j = 0; j < c.nstrip; ++j)
-            cascades.push_back([&c, j](double w) { return strip_cascade(c, j, w); });
-    } else {
-        cascades.push_back([&c](double w) {
-            Case s = c;
-            s.rfreq = w * c.rfreq;
-            return case_cascade(s);
-        });
-    }
     std::vector<double> out;
     const int grid = 400;
     for (const auto& cascade : cascades)
         for (int branch = 0; branch < 2; ++branch)
-            for (int r = 1; r <= c.nblade; ++r) {
-                const double beta = 2.0 * pi * r / c.nblade;
+            for (int r = 1; r <= nblade; ++r) {
+                const double beta = 2.0 * pi * r / nblade;
                 auto miss = [&](double w) {
                     const Resonance res = acoustic_resonance(cascade(w));
                     return std::remainder((branch == 0 ? res.beta_plus : res.beta_minus) - beta,
@@ -168,6 +176,47 @@ std::vector<double> resonance_crossings(const Case& c, double lo, double hi)
     return kept;
 }
 
+}  // namespace
+
+std::vector<double> resonance_crossings(const Case& c, double lo, double hi)
+{
+    std::vector<std::function<Cascade(double)>> cascades;
+    if (c.iblade == 3) {
+        for (int j = 0; j < c.nstrip; ++j)
+            cascades.push_back([&c, j](double w) { return strip_cascade(c, j, w); });
+    } else {
+        cascades.push_back([&c](double w) {
+            Case s = c;
+            s.rfreq = w * c.rfreq;
+            return case_cascade(s);
+        });
+    }
+    return crossings_of(cascades, c.nblade, lo, hi);
+}
+
+std::vector<double> strip_resonance_crossings(const Case& c, int j, double lo, double hi)
+{
+    return crossings_of({[&c, j](double w) { return strip_cascade(c, j, w); }}, c.nblade, lo, hi);
+}
+
+namespace {
+
+// scale (assemble_z(in) - the same without loads) with abar = I: the loads.
+std::vector<cplx> unit_compliance_loads(FlutterInput& in, double scale)
+{
+    const std::size_t d = static_cast<std::size_t>(in.nblade) * in.nmode;
+    in.abar.assign(d * d, cplx(0.0, 0.0));
+    for (std::size_t k = 0; k < d; ++k) in.abar[k * d + k] = 1.0;
+    std::vector<cplx> a = assemble_z(in);
+    in.cm.clear();
+    in.qaero.clear();
+    const std::vector<cplx> m = assemble_z(in);
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] = scale * (a[i] - m[i]);
+    return a;
+}
+
+}  // namespace
+
 // In:  the case (RFREQ = lam0; IBLADE = 3 the strips' SRFREQ), Omega.
 // Out: (mu/lam0^2) Abar(Omega lam0), the loads of flutter_input (IBLADE 1, 2:
 //      mu/lam^2 at lam = Omega lam0, times Omega^2) or strip_flutter_input
@@ -185,35 +234,44 @@ std::vector<cplx> held_speed_loads(const Case& c, double omega, int nthreads)
         in = flutter_input(s, case_phases(s), {}, 1.0);
         scale = omega * omega;
     }
-    const std::size_t d = static_cast<std::size_t>(in.nblade) * in.nmode;
-    in.abar.assign(d * d, cplx(0.0, 0.0));
-    for (std::size_t k = 0; k < d; ++k) in.abar[k * d + k] = 1.0;
-    std::vector<cplx> a = assemble_z(in);
-    in.cm.clear();
-    in.qaero.clear();
-    const std::vector<cplx> m = assemble_z(in);
-    for (std::size_t i = 0; i < a.size(); ++i) a[i] = scale * (a[i] - m[i]);
-    return a;
+    return unit_compliance_loads(in, scale);
 }
+
+// In:  the case (IBLADE = 3), strip j (0-based), Omega.
+// Out: strip j's share: strip_flutter_input's loads of that strip alone (its
+//      weight and shapes, its N phases at Omega lam_j0), as held_speed_loads.
+std::vector<cplx> strip_held_speed_loads(const Case& c, int j, double omega)
+{
+    Case dry = c;
+    dry.iaero = 0;
+    FlutterInput in = strip_flutter_input(dry, {}, omega, 1.0);
+    const std::vector<PhaseResult> phases = strip_phases(c, j, omega);
+    in.qaero = generalised_loads({strip_modes(c, omega)[j]}, {&phases});
+    if (in.nmode == 1) in.cm = in.qaero;
+    return unit_compliance_loads(in, 1.0);
+}
+
+namespace {
+
+using LoadsAt = std::function<std::vector<cplx>(double)>;
 
 // Level n (n + 1 nodes) checked at the n midpoints in angle, which are level
 // 2n's new nodes: the error of level n there relative to the largest entry
 // is the panel's bound, and the series kept is level 2n's (all nodes).
-ChebyshevSeries panel_series(const Case& c, double lo, double hi, int nthreads, FrequencyLoads& out)
+ChebyshevSeries panel_series(const LoadsAt& loads, double lo, double hi, int nthreads,
+                             TermLoads& out)
 {
     int n = 4;
     std::vector<std::vector<cplx>> f(n + 1);
-    parallel_for(n + 1, nthreads,
-                 [&](int i) { f[i] = held_speed_loads(c, lobatto(lo, hi, i, n)); });
-    double err = 0.0;
+    parallel_for(n + 1, nthreads, [&](int i) { f[i] = loads(lobatto(lo, hi, i, n)); });
+    double err = 0.0, big = 0.0;
     for (;;) {
         const ChebyshevSeries level = lobatto_series(lo, hi, f);
         std::vector<std::vector<cplx>> fine(2 * n + 1);
         for (int i = 0; i <= n; ++i) fine[2 * i] = f[i];
-        parallel_for(n, nthreads, [&](int i) {
-            fine[2 * i + 1] = held_speed_loads(c, lobatto(lo, hi, 2 * i + 1, 2 * n));
-        });
-        const double big = std::max(largest(fine), 1e-300);
+        parallel_for(n, nthreads,
+                     [&](int i) { fine[2 * i + 1] = loads(lobatto(lo, hi, 2 * i + 1, 2 * n)); });
+        big = std::max(largest(fine), 1e-300);
         err = 0.0;
         PiecewiseSeries one;
         one.panels.push_back(level);
@@ -232,24 +290,78 @@ ChebyshevSeries panel_series(const Case& c, double lo, double hi, int nthreads, 
             if (!std::isfinite(x.real()) || !std::isfinite(x.imag()))
                 throw NumericalFailure("IPK = 1 forced response: a load is not finite");
     out.bound = std::max(out.bound, err);
+    out.error = std::max(out.error, err * big);
     for (int i = n; i >= 0; --i)
         if (out.nodes.empty() || lobatto(lo, hi, i, n) > out.nodes.back())
             out.nodes.push_back(lobatto(lo, hi, i, n));
     return lobatto_series(lo, hi, f);
 }
 
+// One term on [lo, hi]: its panels (between its crossings) appended to aload.
+TermLoads term_series(const LoadsAt& loads, std::vector<double> crossings, int term, double lo,
+                      double hi, int nthreads, PiecewiseSeries& aload)
+{
+    TermLoads out;
+    out.crossings = std::move(crossings);
+    std::vector<double> ends{lo};
+    ends.insert(ends.end(), out.crossings.begin(), out.crossings.end());
+    ends.push_back(hi);
+    for (std::size_t p = 0; p + 1 < ends.size(); ++p) {
+        aload.panels.push_back(panel_series(loads, ends[p], ends[p + 1], nthreads, out));
+        aload.panels.back().term = term;
+    }
+    out.converged = out.bound <= held_speed_tolerance;
+    return out;
+}
+
+// a and b merged, ascending, equal values once.
+std::vector<double> merged(std::vector<double> a, const std::vector<double>& b)
+{
+    a.insert(a.end(), b.begin(), b.end());
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+    return a;
+}
+
+// Several terms: the sum of their absolute errors over the largest |entry| of
+// the summed series at the evaluated frequencies (each a parallel slot).
+double summed_bound(const FrequencyLoads& l, int nthreads)
+{
+    std::vector<double> big(l.nodes.size(), 0.0);
+    parallel_for(static_cast<int>(l.nodes.size()), nthreads, [&](int i) {
+        std::vector<cplx> v;
+        series_at(l.aload, l.nodes[i], v);
+        for (const cplx& x : v) big[i] = std::max(big[i], std::abs(x));
+    });
+    double error = 0.0;
+    for (const TermLoads& t : l.terms) error += t.error;
+    return error / std::max(*std::max_element(big.begin(), big.end()), 1e-300);
+}
+
+}  // namespace
+
 FrequencyLoads interpolate_loads(const Case& c, double lo, double hi, int nthreads)
 {
     if (!(lo > 0.0 && hi > lo))
         throw std::invalid_argument("interpolate_loads: the band is not 0 < lo < hi");
     FrequencyLoads out;
-    out.crossings = resonance_crossings(c, lo, hi);
-    std::vector<double> ends{lo};
-    ends.insert(ends.end(), out.crossings.begin(), out.crossings.end());
-    ends.push_back(hi);
-    for (std::size_t p = 0; p + 1 < ends.size(); ++p)
-        out.aload.panels.push_back(panel_series(c, ends[p], ends[p + 1], nthreads, out));
-    out.converged = out.bound <= held_speed_tolerance;
+    if (c.iblade == 3) {
+        for (int j = 0; j < c.nstrip; ++j)
+            out.terms.push_back(term_series(
+                [&c, j](double w) { return strip_held_speed_loads(c, j, w); },
+                strip_resonance_crossings(c, j, lo, hi), j, lo, hi, nthreads, out.aload));
+    } else {
+        out.terms.push_back(term_series([&c](double w) { return held_speed_loads(c, w); },
+                                        resonance_crossings(c, lo, hi), 0, lo, hi, nthreads,
+                                        out.aload));
+    }
+    for (const TermLoads& t : out.terms) {
+        out.nodes = merged(out.nodes, t.nodes);
+        out.crossings = merged(out.crossings, t.crossings);
+        out.converged = out.converged && t.converged;
+        out.smith_phases += static_cast<int>(t.nodes.size()) * c.nblade;
+    }
+    out.bound = out.terms.size() == 1 ? out.terms[0].bound : summed_bound(out, nthreads);
     return out;
 }
 

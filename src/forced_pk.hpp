@@ -7,7 +7,8 @@
 // equal to the report form's I - Omega^2 Z at Omega = 1. Aload is interpolated
 // in Omega (Chebyshev series on nested Lobatto nodes, doubled until the error
 // measured at the next level's nodes is at most held_speed_tolerance of the
-// largest load) and the response is a direct solve H y = abar f at every
+// largest load; IBLADE = 3 every strip's share on its own panels, the strips'
+// series summed) and the response is a direct solve H y = abar f at every
 // frequency (LU, zgetrf/zgetrs).
 #pragma once
 
@@ -31,14 +32,18 @@ constexpr int held_speed_max_intervals = 64;
 struct ChebyshevSeries {
     double lo = 0.0, hi = 0.0;
     std::vector<std::vector<cplx>> coef;
+    int term = 0;  // the strip whose share it carries (IBLADE = 3; else 0)
 };
+// A sum of terms, each a row of panels: a term's panels are consecutive,
+// ascending and adjoining, and every term spans [lo(), hi()].
 struct PiecewiseSeries {
-    std::vector<ChebyshevSeries> panels;  // ascending, adjoining
+    std::vector<ChebyshevSeries> panels;
     double lo() const { return panels.front().lo; }
     double hi() const { return panels.back().hi; }
 };
 
-// The series' value at omega and, with slope, its derivative d/dOmega (0 at a
+// The series' value at omega (the sum over the terms of each term's panel
+// holding omega) and, with slope, its derivative d/dOmega (a term's 0 at its
 // panel's end, where an acoustic resonance makes it infinite).
 void series_at(const PiecewiseSeries& s, double omega, std::vector<cplx>& value,
                std::vector<cplx>* slope = nullptr);
@@ -51,20 +56,41 @@ PiecewiseSeries series_times(const std::vector<cplx>& m, const PiecewiseSeries& 
 // IBLADE = 3 every strip's; (MN)^2 row-major, the blades' compliance left out).
 std::vector<cplx> held_speed_loads(const Case& c, double omega, int nthreads = 1);
 
+// IBLADE = 3: strip j's share of Aload(Omega) (its N phases only); the shares
+// of all strips sum to held_speed_loads (to rounding).
+std::vector<cplx> strip_held_speed_loads(const Case& c, int j, double omega);
+
 // The frequency ratios in (lo, hi) at which a phase beta_r crosses an acoustic
 // resonance (Eq. 4, beta+ or beta-) of the cascade (IBLADE = 3: of any strip),
 // located by bisection to 1e-15 relative; ascending.
 std::vector<double> resonance_crossings(const Case& c, double lo, double hi);
 
-// Aload interpolated over [lo, hi], one panel between consecutive resonance
-// crossings: the evaluated frequency ratios and the largest error measured at
-// a panel's last check nodes relative to that panel's largest |entry|.
+// The same for strip j's cascade alone (IBLADE = 3).
+std::vector<double> strip_resonance_crossings(const Case& c, int j, double lo, double hi);
+
+// One term's interpolation (IBLADE = 3: one strip's share; else all loads):
+// one panel between consecutive resonance crossings of its cascade(s).
+struct TermLoads {
+    std::vector<double> nodes;      // its evaluated frequency ratios, ascending
+    std::vector<double> crossings;  // its panels' inner ends
+    double bound = 0.0;     // largest panel error at its last check nodes / panel's max |entry|
+    double error = 0.0;     // largest panel error at its last check nodes, absolute
+    bool converged = true;  // bound <= held_speed_tolerance
+};
+
+// Aload interpolated over [lo, hi]: IBLADE 1, 2 and one strip one term, whose
+// bound it states; several strips one term each (own crossings, own panels,
+// own doubling), the stated bound the sum of the terms' absolute errors over
+// the largest |entry| of the summed series at the evaluated frequencies (the
+// triangle inequality: the strips' errors may add, their loads may cancel).
 struct FrequencyLoads {
     PiecewiseSeries aload;
-    std::vector<double> nodes;  // ascending
-    std::vector<double> crossings;
+    std::vector<TermLoads> terms;
+    std::vector<double> nodes;      // every term's, merged, ascending
+    std::vector<double> crossings;  // every term's, merged, ascending
     double bound = 0.0;
-    bool converged = true;  // bound <= held_speed_tolerance
+    bool converged = true;  // every term's bound <= held_speed_tolerance
+    int smith_phases = 0;   // coefficient sets computed: sum of nodes x phases
 };
 FrequencyLoads interpolate_loads(const Case& c, double lo, double hi, int nthreads = 1);
 

@@ -36,9 +36,50 @@ std::string shape_text(const Case& c, const std::vector<cplx>& fshape)
     return s + "\n";
 }
 
+// Frequency ratios w as Hz, six to a line after a label of 11 characters.
+std::string hz_rows(const std::vector<double>& w, double fref_hz)
+{
+    std::string s;
+    for (std::size_t i = 0; i < w.size(); ++i)
+        s += (i > 0 && i % 6 == 0 ? "\n           " : "") + ff(w[i] * fref_hz, 12, 4);
+    return s + "\n";
+}
+
+// IPK = 1, IBLADE = 3 with several strips: every strip's interpolation and
+// the summed bound.
+std::string strips_held_speed_text(const FrequencyLoads& l, double fref_hz)
+{
+    std::string s = printf_string(
+        "  IPK = 1: FLOW SPEED HELD, (I - OMEGA^2 ABAR MBAR - ABAR ALOAD(OMEGA)) Y = ABAR F\n"
+        "  SOLVED DIRECTLY (LU) AT EVERY FREQUENCY, ALOAD WITH SMITH'S COEFFICIENTS AT\n"
+        "  LAM = OMEGA SRFREQ(J): EACH STRIP'S SHARE CHEBYSHEV-INTERPOLATED ON ITS OWN\n"
+        "  PANELS (ENDS AT ITS ACOUSTIC RESONANCE CROSSINGS), THE %d STRIPS' SERIES\n"
+        "  SUMMED; %d PHASE COEFFICIENT SETS COMPUTED\n",
+        static_cast<int>(l.terms.size()), l.smith_phases);
+    for (std::size_t j = 0; j < l.terms.size(); ++j) {
+        const TermLoads& t = l.terms[j];
+        s += printf_string(
+            "  STRIP %2d: %d FREQUENCIES ON %d PANELS, ERROR <= %s OF ITS LARGEST "
+            "LOAD\n",
+            static_cast<int>(j + 1), static_cast<int>(t.nodes.size()),
+            static_cast<int>(t.crossings.size() + 1), fe(t.bound, 9, 2).c_str());
+        if (!t.crossings.empty()) s += "  CROSS HZ:" + hz_rows(t.crossings, fref_hz);
+        s += "  NODES HZ:" + hz_rows(t.nodes, fref_hz);
+    }
+    s += printf_string(
+        "  %s HZ TO %s HZ; INTERPOLATION ERROR <= %s OF THE LARGEST LOAD\n"
+        "  (THE STRIPS' ERRORS SUMMED; %s)\n",
+        ff(l.aload.lo() * fref_hz, 12, 4).c_str(), ff(l.aload.hi() * fref_hz, 12, 4).c_str(),
+        fe(l.bound, 9, 2).c_str(),
+        l.converged ? "EVERY STRIP'S WITHIN THE TOLERANCE 1E-6 OF ITS OWN"
+                    : "A STRIP'S ABOVE THE TOLERANCE 1E-6 OF ITS OWN");
+    return s + "  PEAKS NEAR THE POLES OF THE LOADS FROZEN AT 7 ANCHORS OF THE BAND";
+}
+
 // IPK = 1: the held-speed system, the interpolation nodes and the bound.
 std::string held_speed_text(const FrequencyLoads& l, double fref_hz)
 {
+    if (l.terms.size() > 1) return strips_held_speed_text(l, fref_hz);
     std::string s =
         "  IPK = 1: FLOW SPEED HELD, (I - OMEGA^2 ABAR MBAR - ABAR ALOAD(OMEGA)) Y = ABAR F\n"
         "  SOLVED DIRECTLY (LU) AT EVERY FREQUENCY, ALOAD WITH SMITH'S COEFFICIENTS AT\n"

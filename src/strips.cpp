@@ -84,6 +84,42 @@ std::vector<StripModes> strip_modes(const Case& c, double ratio)
     return strips;
 }
 
+namespace {
+
+SmithOptions strip_smith_options(const Case& c)
+{
+    SmithOptions options;
+    options.ncoll = c.ncoll;
+    options.converged = c.iconv == 1;
+    options.atol = c.atol;
+    options.legacy_error = c.legacy_error;
+    return options;
+}
+
+// Strip j's phase r (1..N) on its cascade: Smith's coefficients (IAERO = 3:
+// the supplied ones), C_M about its axis and the incipient-flutter axes.
+PhaseResult strip_phase(const Case& c, int j, int r, const Cascade& cascade,
+                        const SmithOptions& options)
+{
+    const int n = c.nblade;
+    PhaseResult ph;
+    ph.r = r;
+    ph.beta = 2.0 * pi * r / n;
+    if (c.iaero == 3) {
+        const std::size_t at = static_cast<std::size_t>(j) * n + (r - 1);
+        ph.smith.c = LeCoefficients{c.scfa[at], c.scma[at], c.scfq[at], c.scmq[at]};
+    } else {
+        ph.smith = smith_coefficients(cascade, ph.beta, options);
+        ph.subresonant = subresonant(cascade, ph.beta);
+    }
+    ph.have_le = true;
+    ph.cm = moment_about_axis(ph.smith.c, c.seta[j], cascade.reduced_frequency);
+    ph.flutter_axes = incipient_flutter_axes(ph.smith.c, cascade.reduced_frequency);
+    return ph;
+}
+
+}  // namespace
+
 std::vector<std::vector<PhaseResult>> strip_aerodynamics(
     const Case& c, double ratio, int nthreads, const std::vector<Cascade>* reuse_cascades,
     const std::vector<std::vector<PhaseResult>>* reuse)
@@ -103,28 +139,20 @@ std::vector<std::vector<PhaseResult>> strip_aerodynamics(
             reused[j] = true;
         }
     }
-    SmithOptions options;
-    options.ncoll = c.ncoll;
-    options.converged = c.iconv == 1;
-    options.atol = c.atol;
-    options.legacy_error = c.legacy_error;
+    const SmithOptions options = strip_smith_options(c);
     parallel_for(ns * n, nthreads, [&](int i) {
         const int j = i / n, r = i % n + 1;
-        if (reused[j]) return;
-        PhaseResult& ph = out[j][r - 1];
-        ph.r = r;
-        ph.beta = 2.0 * pi * r / n;
-        if (c.iaero == 3) {
-            const std::size_t at = static_cast<std::size_t>(j) * n + (r - 1);
-            ph.smith.c = LeCoefficients{c.scfa[at], c.scma[at], c.scfq[at], c.scmq[at]};
-        } else {
-            ph.smith = smith_coefficients(cascades[j], ph.beta, options);
-            ph.subresonant = subresonant(cascades[j], ph.beta);
-        }
-        ph.have_le = true;
-        ph.cm = moment_about_axis(ph.smith.c, c.seta[j], cascades[j].reduced_frequency);
-        ph.flutter_axes = incipient_flutter_axes(ph.smith.c, cascades[j].reduced_frequency);
+        if (!reused[j]) out[j][r - 1] = strip_phase(c, j, r, cascades[j], options);
     });
+    return out;
+}
+
+std::vector<PhaseResult> strip_phases(const Case& c, int j, double ratio)
+{
+    const Cascade cascade = strip_cascade(c, j, ratio);
+    const SmithOptions options = strip_smith_options(c);
+    std::vector<PhaseResult> out;
+    for (int r = 1; r <= c.nblade; ++r) out.push_back(strip_phase(c, j, r, cascade, options));
     return out;
 }
 

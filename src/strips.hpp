@@ -51,6 +51,10 @@ std::vector<std::vector<PhaseResult>> strip_aerodynamics(
     const Case& c, double ratio, int nthreads, const std::vector<Cascade>* reuse_cascades = nullptr,
     const std::vector<std::vector<PhaseResult>>* reuse = nullptr);
 
+// Strip j's (0-based) coefficients at the N phases at frequency ratio
+// `ratio`, as strip_aerodynamics computes them, on one thread.
+std::vector<PhaseResult> strip_phases(const Case& c, int j, double ratio);
+
 // The IBLADE = 3 eigenproblem input (FlutterInput with mu = lam = 1):
 // generalised masses G_m/G_1, compliance 1/Kbar_km (blade k, mode m, GAMMAM,
 // DPIM times damping_frequency_ratio), IMECH = 4's family supports, loads of
