@@ -343,7 +343,83 @@ TEST(ForcedPk, OneStripTwistModeIsTheTorsionBladeWithHeldSpeed)
     EXPECT_LT(rel(a.worst.amp.af, b.worst.amp.af), 1e-6);
 }
 
-// (6) A held-speed Monte Carlo sample is the deck of that sample's blades:
+namespace {
+
+// The distance in rad of Eq. (4)'s beta+ and beta- of strip j's cascade at
+// Omega from the nearest phase 2 pi r/N.
+double resonance_miss(const Case& c, int j, double omega)
+{
+    const Resonance res = acoustic_resonance(strip_cascade(c, j, omega));
+    double miss = 1e300;
+    for (double b : {res.beta_plus, res.beta_minus})
+        for (int r = 1; r <= c.nblade; ++r)
+            miss = std::min(miss, std::fabs(std::remainder(b - 2.0 * pi * r / c.nblade, 2.0 * pi)));
+    return miss;
+}
+
+}  // namespace
+
+// (6) IBLADE = 3 with two strips whose cascades cross acoustic resonances at
+// different frequencies: each strip's share has its own panels, whose inner
+// ends are that strip's crossings (there its beta+ or beta- is a phase to
+// 1e-9 rad: bisection to 1e-15 relative in Omega times a slope of order 10,
+// with margin; the other strip's misses every phase by more than 1e-3 rad).
+// Each strip's series equals its share computed directly (its own Smith
+// coefficients) within its own bound, and the summed series equals the loads
+// of both strips computed and assembled together directly within the stated
+// bound (the strips' absolute errors summed over the largest summed load),
+// at random frequencies; 1e-13 is the floor of the assemblies' rounding.
+TEST(ForcedPk, StripsInterpolatedOnTheirOwnPanels)
+{
+    const Case s = one_case(
+        "S\n&CASE NBLADE = 6, FREF = 1000., IBLADE = 3, NSTRIP = 2, NMODE = 2, IPK = 1,"
+        " SDR = 0.5, 0.5, SCHORD = 0.1, 0.1, SRHO = 1.2, 1.2, SSOVERC = 0.7, 0.8134,"
+        " SSTAGGR = 35., 29.75, SMACH = 0.7, 0.795, SRFREQ = 2.2, 1.79, SETA = 0.44, 0.44,"
+        " FMODE = 600., 1000., GMASS = 0.03, 7.E-5, QMODE(1:2,1) = 0.2, 0.8,"
+        " AMODE(1:2,1) = 0.0, 0.01, AMODE(1:2,2) = 0.5, 1.0,"
+        " IFORCE = 1, EO = 1, FEXCM(1) = (0.2,0.), FEXCM(2) = (1.,0.) /\n");
+    const double lo = 0.9, hi = 1.1;
+    const FrequencyLoads l = interpolate_loads(s, lo, hi);
+    ASSERT_EQ(l.terms.size(), 2u);
+    EXPECT_FALSE(l.terms[0].crossings.empty());  // both strips' panels end at crossings
+    EXPECT_FALSE(l.terms[1].crossings.empty());
+    std::vector<PiecewiseSeries> own(2);
+    for (const ChebyshevSeries& p : l.aload.panels) own.at(p.term).panels.push_back(p);
+    for (int j = 0; j < 2; ++j) {
+        const TermLoads& t = l.terms[j];
+        ASSERT_EQ(own[j].panels.size(), t.crossings.size() + 1) << "strip " << j + 1;
+        EXPECT_EQ(own[j].lo(), lo);
+        EXPECT_EQ(own[j].hi(), hi);
+        for (std::size_t i = 0; i < t.crossings.size(); ++i) {
+            EXPECT_EQ(own[j].panels[i].hi, t.crossings[i]);
+            EXPECT_EQ(own[j].panels[i + 1].lo, t.crossings[i]);
+            EXPECT_LT(resonance_miss(s, j, t.crossings[i]), 1e-9) << "strip " << j + 1;
+            EXPECT_GT(resonance_miss(s, 1 - j, t.crossings[i]), 1e-3) << "strip " << j + 1;
+        }
+    }
+    std::mt19937_64 gen(17);
+    std::uniform_real_distribution<double> u(lo, hi);
+    std::vector<cplx> v;
+    for (int i = 0; i < 6; ++i) {
+        const double w = u(gen);
+        for (int j = 0; j < 2; ++j) {
+            const std::vector<cplx> exact = strip_held_speed_loads(s, j, w);
+            series_at(own[j], w, v);
+            double err = 0.0;
+            for (std::size_t e = 0; e < v.size(); ++e)
+                err = std::max(err, std::abs(v[e] - exact[e]));
+            EXPECT_LE(err / largest(exact), std::max(l.terms[j].bound, 1e-13))
+                << "Omega " << w << " strip " << j + 1;
+        }
+        const std::vector<cplx> exact = held_speed_loads(s, w);
+        series_at(l.aload, w, v);
+        double err = 0.0;
+        for (std::size_t e = 0; e < v.size(); ++e) err = std::max(err, std::abs(v[e] - exact[e]));
+        EXPECT_LE(err / largest(exact), std::max(l.bound, 1e-13)) << "Omega " << w;
+    }
+}
+
+// (7) A held-speed Monte Carlo sample is the deck of that sample's blades:
 // sample i's departures gamma_k = (1 + SIGMAF z_k)^2 - 1 with z =
 // sample_normals(ISEED, i + 1, N) (the draws forced_study.cpp documents),
 // written into the deck as GAMMA(k) with NMC = 0, give the same AF, blade and
@@ -370,81 +446,5 @@ TEST(ForcedPk, MonteCarloSampleIsTheDeckOfItsBlades)
         EXPECT_NEAR(a.af, d.deck.amp.af, 1e-3 * d.deck.amp.af) << "sample " << i + 1;
         EXPECT_EQ(a.blade, d.deck.amp.blade) << "sample " << i + 1;
         EXPECT_NEAR(a.freq_hz, d.deck.amp.freq_hz, 1e-5 * d.deck.amp.freq_hz) << "sample " << i + 1;
-
-        namespace {
-
-        // The distance in rad of Eq. (4)'s beta+ and beta- of strip j's cascade at
-        // Omega from the nearest phase 2 pi r/N.
-        double resonance_miss(const Case& c, int j, double omega)
-        {
-            const Resonance res = acoustic_resonance(strip_cascade(c, j, omega));
-            double miss = 1e300;
-            for (double b : {res.beta_plus, res.beta_minus})
-                for (int r = 1; r <= c.nblade; ++r)
-                    miss = std::min(
-                        miss, std::fabs(std::remainder(b - 2.0 * pi * r / c.nblade, 2.0 * pi)));
-            return miss;
-        }
-
-        }  // namespace
-
-        // (6) IBLADE = 3 with two strips whose cascades cross acoustic resonances at
-        // different frequencies: each strip's share has its own panels, whose inner
-        // ends are that strip's crossings (there its beta+ or beta- is a phase to
-        // 1e-9 rad: bisection to 1e-15 relative in Omega times a slope of order 10,
-        // with margin; the other strip's misses every phase by more than 1e-3 rad).
-        // Each strip's series equals its share computed directly (its own Smith
-        // coefficients) within its own bound, and the summed series equals the loads
-        // of both strips computed and assembled together directly within the stated
-        // bound (the strips' absolute errors summed over the largest summed load),
-        // at random frequencies; 1e-13 is the floor of the assemblies' rounding.
-        TEST(ForcedPk, StripsInterpolatedOnTheirOwnPanels)
-        {
-            const Case s = one_case(
-                "S\n&CASE NBLADE = 6, FREF = 1000., IBLADE = 3, NSTRIP = 2, NMODE = 2, IPK = 1,"
-                " SDR = 0.5, 0.5, SCHORD = 0.1, 0.1, SRHO = 1.2, 1.2, SSOVERC = 0.7, 0.8134,"
-                " SSTAGGR = 35., 29.75, SMACH = 0.7, 0.795, SRFREQ = 2.2, 1.79, SETA = 0.44, 0.44,"
-                " FMODE = 600., 1000., GMASS = 0.03, 7.E-5, QMODE(1:2,1) = 0.2, 0.8,"
-                " AMODE(1:2,1) = 0.0, 0.01, AMODE(1:2,2) = 0.5, 1.0,"
-                " IFORCE = 1, EO = 1, FEXCM(1) = (0.2,0.), FEXCM(2) = (1.,0.) /\n");
-            const double lo = 0.9, hi = 1.1;
-            const FrequencyLoads l = interpolate_loads(s, lo, hi);
-            ASSERT_EQ(l.terms.size(), 2u);
-            EXPECT_FALSE(l.terms[0].crossings.empty());  // both strips' panels end at crossings
-            EXPECT_FALSE(l.terms[1].crossings.empty());
-            std::vector<PiecewiseSeries> own(2);
-            for (const ChebyshevSeries& p : l.aload.panels) own.at(p.term).panels.push_back(p);
-            for (int j = 0; j < 2; ++j) {
-                const TermLoads& t = l.terms[j];
-                ASSERT_EQ(own[j].panels.size(), t.crossings.size() + 1) << "strip " << j + 1;
-                EXPECT_EQ(own[j].lo(), lo);
-                EXPECT_EQ(own[j].hi(), hi);
-                for (std::size_t i = 0; i < t.crossings.size(); ++i) {
-                    EXPECT_EQ(own[j].panels[i].hi, t.crossings[i]);
-                    EXPECT_EQ(own[j].panels[i + 1].lo, t.crossings[i]);
-                    EXPECT_LT(resonance_miss(s, j, t.crossings[i]), 1e-9) << "strip " << j + 1;
-                    EXPECT_GT(resonance_miss(s, 1 - j, t.crossings[i]), 1e-3) << "strip " << j + 1;
-                }
-            }
-            std::mt19937_64 gen(17);
-            std::uniform_real_distribution<double> u(lo, hi);
-            std::vector<cplx> v;
-            for (int i = 0; i < 6; ++i) {
-                const double w = u(gen);
-                for (int j = 0; j < 2; ++j) {
-                    const std::vector<cplx> exact = strip_held_speed_loads(s, j, w);
-                    series_at(own[j], w, v);
-                    double err = 0.0;
-                    for (std::size_t e = 0; e < v.size(); ++e)
-                        err = std::max(err, std::abs(v[e] - exact[e]));
-                    EXPECT_LE(err / largest(exact), std::max(l.terms[j].bound, 1e-13))
-                        << "Omega " << w << " strip " << j + 1;
-                }
-                const std::vector<cplx> exact = held_speed_loads(s, w);
-                series_at(l.aload, w, v);
-                double err = 0.0;
-                for (std::size_t e = 0; e < v.size(); ++e)
-                    err = std::max(err, std::abs(v[e] - exact[e]));
-                EXPECT_LE(err / largest(exact), std::max(l.bound, 1e-13)) << "Omega " << w;
-            }
-        }
+    }
+}
