@@ -45,7 +45,7 @@ target_compile_options(mf_smith PRIVATE $<$<OR:$<CONFIG:RelWithDebInfo>,$<CONFIG
 add_library(mf_ring STATIC src/ring.cpp)
 target_include_directories(mf_ring PUBLIC src)
 
-add_library(mf_flutter STATIC src/flutter.cpp)
+add_library(mf_flutter STATIC src/flutter.cpp src/lapack.cpp)
 target_include_directories(mf_flutter PUBLIC src)
 target_link_libraries(mf_flutter PUBLIC ${LAPACK_LIBRARIES})
 

@@ -322,14 +322,10 @@ std::vector<cplx> assemble_z_pk(const FlutterInput& in, double lam0)
         }
     for (std::size_t i = 0; i < nn; ++i) l[i + i * nn] += 1.0;
     const int n = static_cast<int>(nn);
-    std::vector<int> ipiv(nn);
-    int info = 0;
-    zgetrf_(&n, &n, l.data(), &n, ipiv.data(), &info);
-    if (info != 0)
-        throw NumericalFailure("p-k matrix: zgetrf info = " + std::to_string(info) +
-                               (info > 0 ? " (I - abar (mu/lam0^2) Abar is singular)" : ""));
-    zgetrs_("N", &n, &n, l.data(), &n, ipiv.data(), r.data(), &n, &info, 1);
-    if (info != 0) throw NumericalFailure("p-k matrix: zgetrs info = " + std::to_string(info));
+    LuFactors lu(n, std::move(l));
+    const std::string context = "p-k matrix I - abar (mu/lam0^2) Abar";
+    lu.factor(context);
+    lu.solve(r.data(), n, context);
     std::vector<cplx> z(nn * nn);
     for (std::size_t i = 0; i < nn; ++i)
         for (std::size_t j = 0; j < nn; ++j) z[i * nn + j] = r[i + j * nn];

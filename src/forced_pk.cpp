@@ -376,16 +376,11 @@ void held_speed_solve(const HeldSpeedSystem& s, double omega, std::vector<cplx>&
     for (std::size_t i = 0; i < d; ++i)
         for (std::size_t j = 0; j < d; ++j)
             h[i + j * d] = (i == j ? 1.0 : 0.0) - omega * omega * s.rm[i * d + j] - l[i * d + j];
-    std::vector<int> ipiv(d);
-    int info = 0, one = 1;
-    zgetrf_(&n, &n, h.data(), &n, ipiv.data(), &info);
-    if (info != 0)
-        throw NumericalFailure("IPK = 1 forced response: zgetrf info = " + std::to_string(info) +
-                               " at Omega = " + std::to_string(omega));
+    LuFactors lu(n, std::move(h));
+    const std::string context = "IPK = 1 forced response at Omega = " + std::to_string(omega);
+    lu.factor(context);
     y = s.g;
-    zgetrs_("N", &n, &one, h.data(), &n, ipiv.data(), y.data(), &n, &info, 1);
-    if (info != 0)
-        throw NumericalFailure("IPK = 1 forced response: zgetrs info = " + std::to_string(info));
+    lu.solve(y.data(), 1, context);
     for (const cplx& v : y)
         if (!std::isfinite(v.real()) || !std::isfinite(v.imag()))
             throw NumericalFailure("IPK = 1 forced response: the response is not finite");
@@ -394,9 +389,7 @@ void held_speed_solve(const HeldSpeedSystem& s, double omega, std::vector<cplx>&
     for (std::size_t i = 0; i < d; ++i)
         for (std::size_t j = 0; j < d; ++j)
             (*dy)[i] += (2.0 * omega * s.rm[i * d + j] + dl[i * d + j]) * y[j];
-    zgetrs_("N", &n, &one, h.data(), &n, ipiv.data(), dy->data(), &n, &info, 1);
-    if (info != 0)
-        throw NumericalFailure("IPK = 1 forced response: zgetrs info = " + std::to_string(info));
+    lu.solve(dy->data(), 1, context);
 }
 
 HeldSpeedSystem held_speed_system(const FlutterInput& in, const FrequencyLoads& loads,
@@ -454,13 +447,9 @@ std::vector<cplx> frozen_poles(const HeldSpeedSystem& s, double a)
             m[i + j * d] = (i == j ? 1.0 : 0.0) - l[i * d + j];
             z[i + j * d] = s.rm[i * d + j];
         }
-    std::vector<int> ipiv(d);
-    int info = 0;
-    zgetrf_(&n, &n, m.data(), &n, ipiv.data(), &info);
-    if (info == 0) zgetrs_("N", &n, &n, m.data(), &n, ipiv.data(), z.data(), &n, &info, 1);
-    if (info != 0)
-        throw NumericalFailure("IPK = 1 consistent pole: zgetrf/zgetrs info = " +
-                               std::to_string(info));
+    LuFactors lu(n, std::move(m));
+    lu.factor("IPK = 1 consistent pole");
+    lu.solve(z.data(), n, "IPK = 1 consistent pole");
     std::vector<cplx> zr(d * d);  // row-major
     for (std::size_t i = 0; i < d; ++i)
         for (std::size_t j = 0; j < d; ++j) zr[i * d + j] = z[i + j * d];

@@ -213,8 +213,8 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y
     double zf = 0.0;
     for (const cplx& v : z) zf += std::norm(v);
     zf = std::sqrt(zf);
-    std::vector<cplx> a(nn * nn), zy(nn);
-    std::vector<int> ipiv(nn);
+    std::vector<cplx> zy(nn);
+    LuFactors lu(n, std::vector<cplx>(nn * nn));
     for (int step = 0;; ++step) {
         double yy = 0.0;
         for (const cplx& v : y) yy += std::norm(v);
@@ -234,15 +234,10 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y
         if (std::sqrt(res) <= pk_screen_residual * zf || step == pk_screen_steps) return rho;
         for (std::size_t i = 0; i < nn; ++i)  // column-major Z - rho I
             for (std::size_t k = 0; k < nn; ++k)
-                a[i + k * nn] = z[i * nn + k] - (i == k ? rho : cplx(0.0, 0.0));
-        int info = 0, one = 1;
-        zgetrf_(&n, &n, a.data(), &n, ipiv.data(), &info);
-        if (info > 0) return rho;  // Z - rho I singular: rho is an eigenvalue
-        if (info < 0)
-            throw NumericalFailure("IPK = 1 screen: zgetrf info = " + std::to_string(info));
-        zgetrs_("N", &n, &one, a.data(), &n, ipiv.data(), y.data(), &n, &info, 1);
-        if (info != 0)
-            throw NumericalFailure("IPK = 1 screen: zgetrs info = " + std::to_string(info));
+                lu.a[i + k * nn] = z[i * nn + k] - (i == k ? rho : cplx(0.0, 0.0));
+        if (lu.factor("IPK = 1 screen Z - rho I", Singular::report) > 0)
+            return rho;  // Z - rho I singular: rho is an eigenvalue
+        lu.solve(y.data(), 1, "IPK = 1 screen Z - rho I");
     }
 }
 

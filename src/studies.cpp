@@ -28,27 +28,21 @@ namespace {
 std::vector<cplx> inverse_iteration(int n, std::vector<cplx> z_rowmajor, cplx lambda)
 {
     // Column-major copy of Z - shift I (transpose of the row-major storage).
-    std::vector<cplx> a(static_cast<std::size_t>(n) * n);
+    LuFactors lu(n, std::vector<cplx>(static_cast<std::size_t>(n) * n));
+    std::vector<cplx>& a = lu.a;
     const cplx shift = lambda * (1.0 + 1e-10) + 1e-14;
     for (int j = 0; j < n; ++j)
         for (int k = 0; k < n; ++k)
             a[static_cast<std::size_t>(k) * n + j] =
                 z_rowmajor[static_cast<std::size_t>(j) * n + k];
     for (int j = 0; j < n; ++j) a[static_cast<std::size_t>(j) * n + j] -= shift;
-    std::vector<int> ipiv(n);
-    int info = 0;
-    zgetrf_(&n, &n, a.data(), &n, ipiv.data(), &info);
-    if (info < 0)
-        throw NumericalFailure("inverse iteration: zgetrf info = " + std::to_string(info));
+    const int info = lu.factor("inverse iteration Z - lambda I", Singular::report);
     if (info > 0)
         a[static_cast<std::size_t>(info - 1) * n + (info - 1)] = 1e-300;  // exact eigenvalue
     std::vector<cplx> x(n, cplx(1.0, 0.0));
     for (int k = 0; k < n; ++k) x[k] = cplx(1.0 + 0.1 * k / n, 0.05 * k);  // generic start
     {
-        const int one = 1;
-        zgetrs_("N", &n, &one, a.data(), &n, ipiv.data(), x.data(), &n, &info, 1);
-        if (info != 0)
-            throw NumericalFailure("inverse iteration: zgetrs info = " + std::to_string(info));
+        lu.solve(x.data(), 1, "inverse iteration Z - lambda I");
         double big = 0.0;
         for (const cplx& v : x) big = std::max(big, std::abs(v));
         if (!(big > 0.0) || !std::isfinite(big))

@@ -15,6 +15,7 @@ mf_test(test_smith_numerics mf_smith)
 mf_test(test_smith_checks mf_smith mf_reference)
 mf_test(test_ring mf_ring mf_flutter)
 mf_test(test_flutter mf_flutter mf_ring mf_smith)
+mf_test(test_lapack mf_flutter)
 mf_test(test_deck mf_deck)
 mf_test(test_run mf_run)
 add_dependencies(test_run mistflut)  # Driver.* runs the binary
