@@ -3,6 +3,7 @@
 #include "forced_pk.hpp"
 
 #include "failure.hpp"
+#include "fixed_point.hpp"
 #include "forced.hpp"
 #include "lapack.hpp"
 #include "parallel.hpp"
@@ -19,6 +20,9 @@ namespace mistflut {
 namespace {
 
 constexpr int anchors = 7;  // frozen-load decompositions of held_speed_poles
+// consistent_pole: |Re Omega - a| <= tolerance a, in at most that many steps.
+constexpr double consistent_pole_tolerance = 1e-10;
+constexpr int consistent_pole_steps = 60;
 
 // Lobatto node i of n intervals, x = cos(pi i / n), on the panel [lo, hi]
 // through Omega = lo + (hi - lo) sin^2(pi s / 2), s = (1 + x)/2: a square-root
@@ -478,37 +482,16 @@ ConsistentPole consistent_pole(const HeldSpeedSystem& s, double near)
     double a = std::min(hi, std::max(lo, near));
     out.omega = nearest(frozen_poles(s, a), cplx(near, 0.0));
     double f = out.omega.real() - a;
-    double pa = a, pf = f;                              // the previous step
-    double blo = 0.0, flo = 0.0, bhi = 0.0, fhi = 0.0;  // bracket, once f changed sign
-    bool bracket = false;
-    for (int it = 0; it < 60 && std::fabs(f) > 1e-10 * a; ++it) {
-        double next = it == 0 ? out.omega.real() : a - f * (a - pa) / (f - pf);
-        if (bracket && !(next > blo && next < bhi)) next = (blo * fhi - bhi * flo) / (fhi - flo);
-        if (!std::isfinite(next) || next < lo || next > hi) return out;
-        pa = a;
-        pf = f;
+    FixedPointSearch root;
+    for (int it = 0; it < consistent_pole_steps && std::fabs(f) > consistent_pole_tolerance * a;
+         ++it) {
+        const double next = fixed_point_next(root, a, f, consistent_pole_tolerance);
+        if (!std::isfinite(next) || next < lo || next > hi) return out;  // a jump or off the domain
         a = next;
         out.omega = nearest(frozen_poles(s, a), out.omega);
         f = out.omega.real() - a;
-        if (!bracket && (f < 0.0) != (pf < 0.0)) {
-            bracket = true;
-            blo = std::min(a, pa);
-            bhi = std::max(a, pa);
-            flo = blo == a ? f : pf;
-            fhi = blo == a ? pf : f;
-        } else if (bracket) {  // Illinois: the end kept has its f halved
-            if ((f < 0.0) == (flo < 0.0)) {
-                blo = a;
-                flo = f;
-                fhi *= 0.5;
-            } else {
-                bhi = a;
-                fhi = f;
-                flo *= 0.5;
-            }
-        }
     }
-    out.settled = std::fabs(f) <= 1e-10 * a;
+    out.settled = std::fabs(f) <= consistent_pole_tolerance * a;
     out.damping = (out.omega * out.omega).imag();
     return out;
 }

@@ -123,10 +123,12 @@ std::vector<cplx> held_speed_poles(const HeldSpeedSystem& s, double lo, double h
 // a, the p-k eigenproblem of §8.1, Z_a = (I - abar Aload(a))^-1 abar Mbar,
 // Omega = 1/sqrt(lambda) (Re Omega > 0),
 // the pole the one nearest `near` at a = near, followed from anchor to anchor
-// by nearness; a solved from the fixed-point step by the secant, safeguarded
-// by an Illinois bracket once Re Omega - a changed sign, to 1e-10 relative
+// by nearness; a solved for Re Omega = a by the p-k iteration's safeguarded
+// secant (fixed_point_next: the fixed-point step, the secant, an Illinois
+// bracket once Re Omega - a changed sign), to 1e-10 relative
 // (a clipped to the loads' domain). damping = Im Omega^2, the listing's Im p;
-// settled false when 60 steps did not reach the tolerance or a left the domain.
+// settled false when 60 steps did not reach the tolerance, a left the domain
+// or Re Omega - a changed sign by a jump.
 struct ConsistentPole {
     cplx omega;
     double damping = 0.0;

@@ -2,83 +2,27 @@
 #include "pk.hpp"
 
 #include "failure.hpp"
+#include "fixed_point.hpp"
 #include "lapack.hpp"
 #include "strips.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 namespace mistflut {
 
 namespace {
 
-// The root search on f(lam) = g(lam) - lam: the last point, the bracket (once
-// f has changed sign: f(lo) > 0 > f(hi) or the reverse), the Illinois halving
-// flags. The report form's point (lam0, f0) is the first secant point but
-// never a bracket end: its mode is the start, not yet the followed one (the
-// first pass may pick another branch of the nodal diameter).
-struct PkRoot {
-    double lam_prev = 0.0, f_prev = 0.0;
-    bool evaluated = false;  // (lam_prev, f_prev) is an evaluation of the followed mode
-    bool bracket = false;
-    double a = 0.0, fa = 0.0, b = 0.0, fb = 0.0;
-    int side = 0;  // which end was kept last (Illinois: -1 a, +1 b)
-};
+// The root search on f(lam) = g(lam) - lam (fixed_point.hpp).
+using PkRoot = FixedPointSearch;
 
-// Adds the evaluation (lam, f) to the bracket.
-void pk_record(PkRoot& r, double lam, double f)
-{
-    if (!r.bracket) {
-        if (r.evaluated && r.f_prev != 0.0 && (f > 0.0) != (r.f_prev > 0.0)) {
-            r.bracket = true;
-            r.a = std::min(lam, r.lam_prev);
-            r.fa = lam < r.lam_prev ? f : r.f_prev;
-            r.b = std::max(lam, r.lam_prev);
-            r.fb = lam < r.lam_prev ? r.f_prev : f;
-        }
-        return;
-    }
-    if ((f > 0.0) == (r.fa > 0.0)) {
-        r.a = lam;
-        r.fa = f;
-        if (r.side == -1) r.fb *= 0.5;  // Illinois: b kept twice, halve its weight
-        r.side = -1;
-    } else {
-        r.b = lam;
-        r.fb = f;
-        if (r.side == 1) r.fa *= 0.5;
-        r.side = 1;
-    }
-}
-
-// In:  the search so far, the evaluation (lam, f) just made (|f| above the
-//      tolerance).
-// Out: the next lam. The secant through the last two points; without a
-//      bracket it is replaced by the fixed-point step lam + f when it is not
-//      finite and positive, longer than 2|f| (|g'| > 1/2), or the residual
-//      did not halve (the secant cycling across a kink of g); with a bracket
-//      by the Illinois step when the secant leaves the bracket or the
-//      residual did not halve. A bracket narrower than the tolerance with f
-//      of one sign at each end is a jump of g: no fixed point (throws).
+// The next lam of the search (fixed_point_next, to pk_tolerance); a jump of g
+// (no fixed point) is a numerical failure naming the bracket.
 double pk_next_lam(PkRoot& r, double lam, double f)
 {
-    const bool shrank = std::fabs(f) <= 0.5 * std::fabs(r.f_prev);
-    double secant = std::numeric_limits<double>::quiet_NaN();
-    if (f != r.f_prev) secant = lam - f * (lam - r.lam_prev) / (f - r.f_prev);
-    const bool was_bracketed = r.bracket;
-    pk_record(r, lam, f);
-    r.evaluated = true;
-    r.f_prev = f;
-    r.lam_prev = lam;
-    if (!r.bracket) {
-        if (std::isfinite(secant) && secant > 0.0 &&
-            std::fabs(secant - lam) <= 2.0 * std::fabs(f) && shrank)
-            return secant;
-        return lam + f;
-    }
-    if (r.b - r.a <= pk_tolerance * r.b) {
+    const double next = fixed_point_next(r, lam, f, pk_tolerance);
+    if (r.jump) {
         std::ostringstream msg;
         msg.precision(12);
         msg << "IPK = 1: no fixed point: lam0 Re sqrt(1+p(lam)) - lam changes sign by a jump "
@@ -87,10 +31,7 @@ double pk_next_lam(PkRoot& r, double lam, double f)
             << " (the followed mode's frequency jumps there, an acoustic resonance crossing)";
         throw NumericalFailure(msg.str());
     }
-    if (was_bracketed && shrank && std::isfinite(secant) && secant > r.a && secant < r.b)
-        return secant;
-    const double x = r.a - r.fa * (r.b - r.a) / (r.fb - r.fa);
-    return x > r.a && x < r.b ? x : 0.5 * (r.a + r.b);
+    return next;
 }
 
 // In:  the case, its support compliance, the lam of the coefficients
