@@ -263,4 +263,17 @@ CaseResult analyse_case(const Case& c, const CaseResult* reuse, int nthreads)
     return out;
 }
 
+UnstableCount unstable_count(const CaseResult& r)
+{
+    UnstableCount n;
+    for (const FlutterMode& x : r.eigen.modes) {
+        const bool followed = x.pk_iterations > 0;
+        ++n.modes;
+        n.unstable += x.stable ? 0 : 1;
+        n.consistent += followed ? 1 : 0;
+        n.consistent_unstable += followed && !x.stable ? 1 : 0;
+    }
+    return n;
+}
+
 }  // namespace mistflut

@@ -46,6 +46,16 @@ struct CaseResult {
     std::vector<Cascade> strip_cascades;
 };
 
+// The eigenvalues of a result with Im p < 0 (FlutterMode::stable false), of
+// how many, and among them the frequency-consistent ones (IPK = 1:
+// pk_iterations > 0; the rest are at the report form). What the verdicts
+// count (a case's SUMMARY, a sweep's at the deck's own value).
+struct UnstableCount {
+    int modes = 0, unstable = 0;
+    int consistent = 0, consistent_unstable = 0;
+};
+UnstableCount unstable_count(const CaseResult& r);
+
 // Runs the case. Throws NumericalFailure (exit 3) or std::invalid_argument
 // (inputs outside a routine's theory, reported as bad input). With reuse,
 // the leading-edge coefficients (and, for IAERO=2, C_M) of reuse->phases are

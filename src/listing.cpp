@@ -96,18 +96,21 @@ std::string listing_banner(const std::string& version)
 // count says how many of each kind have Im p < 0 (": 1 OF 1 CONSISTENT, 1 OF
 // 37 AT THE REPORT FORM"), so that a report-form root is not read as a
 // consistent one. Empty otherwise.
-static std::string consistent_split(const Case& c, const CaseResult& r)
+static std::string consistent_split(const Case& c, const UnstableCount& n)
 {
     if (c.ipk != 1 || c.npk == 0) return "";
-    int consistent = 0, consistent_unstable = 0, report_unstable = 0;
-    for (const FlutterMode& x : r.eigen.modes) {
-        const bool followed = x.pk_iterations > 0;
-        consistent += followed ? 1 : 0;
-        (followed ? consistent_unstable : report_unstable) += x.stable ? 0 : 1;
-    }
-    const int report = static_cast<int>(r.eigen.modes.size()) - consistent;
-    return printf_string(": %d OF %d CONSISTENT, %d OF %d AT THE REPORT FORM", consistent_unstable,
-                         consistent, report_unstable, report);
+    return printf_string(": %d OF %d CONSISTENT, %d OF %d AT THE REPORT FORM",
+                         n.consistent_unstable, n.consistent, n.unstable - n.consistent_unstable,
+                         n.modes - n.consistent);
+}
+
+// "VERDICT: FLUTTER (u OF m EIGENVALUES WITH IM P < 0[: the split])" of a
+// case's SUMMARY and of a sweep's at the deck's own value.
+static std::string verdict_text(const Case& c, const UnstableCount& n)
+{
+    return printf_string("  VERDICT: %s (%d OF %d EIGENVALUES WITH IM P < 0%s)",
+                         n.unstable ? "FLUTTER" : "STABLE", n.unstable, n.modes,
+                         consistent_split(c, n).c_str());
 }
 
 static std::string summary(const Case& c, const CaseResult& r)
@@ -115,8 +118,6 @@ static std::string summary(const Case& c, const CaseResult& r)
     std::string s = heading("SUMMARY");
     if (r.eigen.modes.empty()) return s;
     const FlutterMode& m = r.eigen.modes.front();
-    int unstable = 0;
-    for (const FlutterMode& x : r.eigen.modes) unstable += x.stable ? 0 : 1;
     s += printf_string(
         "  LEAST DAMPING IM P = %s AT %s HZ (P RE = %s), DOMINANT NODAL DIAMETER"
         " %d\n",
@@ -139,11 +140,7 @@ static std::string summary(const Case& c, const CaseResult& r)
         s += line + "\n";
     }
     // A swept case's verdict needs the sweep: studies_listing prints it.
-    if (c.sweep.empty())
-        s += printf_string("  VERDICT: %s (%d OF %d EIGENVALUES WITH IM P < 0%s)\n",
-                           unstable ? "FLUTTER" : "STABLE", unstable,
-                           static_cast<int>(r.eigen.modes.size()), consistent_split(c, r).c_str()) +
-            pk_verdict_caveat(c);
+    if (c.sweep.empty()) s += verdict_text(c, unstable_count(r)) + "\n" + pk_verdict_caveat(c);
     return s;
 }
 
@@ -215,6 +212,11 @@ static std::string sweep_section(const Case& c, const SweepResult& sw)
 {
     std::string s = heading("SWEEP OF " + c.sweep);
     if (c.nmc > 0) s += "  LEAST DAMPING IS THE MONTE CARLO MEAN AT EACH POINT\n";
+    if (c.ipk == 1 && c.npk > 0)
+        s += printf_string(
+            "  MIN IM P AT EACH POINT: THE LEAST STABLE OF ITS NPK = %d FREQUENCY-CONSISTENT"
+            " MODES (REPORT-FORM ROOTS NOT COUNTED)\n",
+            c.npk);
     s += sweep_search_text(c, sw);
     s += "  FLAGS OF THE LEAST STABLE MODE'S PHASE: S SUBRESONANT ARC, R WITHIN 1 DEG OF A"
          " RESONANCE PHASE\n";
@@ -248,16 +250,16 @@ static std::string sweep_section(const Case& c, const SweepResult& sw)
 // and its sweep values are Monte Carlo means: the text says so.
 static std::string swept_verdict(const Case& c, const SweepResult& sw)
 {
-    const int u = sw.unstable_at_deck_value;
     const std::size_t nb = sw.boundaries.size();
     const bool sigmaf = c.sweep == "SIGMAF";
-    std::string s = printf_string("  VERDICT: %s (%d OF %d EIGENVALUES WITH IM P < 0) ",
-                                  u ? "FLUTTER" : "STABLE", u, sw.modes_at_deck_value);
-    if (sigmaf)
-        s += "OF THE DECK'S OWN BLADES (GAMMA) ONLY;\n";
-    else
-        s += printf_string("AT THE DECK'S OWN %s = %s ONLY;\n", c.sweep.c_str(),
-                           fortran_e(sweep_value(c), 13, 6).c_str());
+    const std::string verdict = verdict_text(c, sw.at_deck_value);
+    const std::string where = sigmaf
+        ? std::string("OF THE DECK'S OWN BLADES (GAMMA) ONLY;")
+        : printf_string("AT THE DECK'S OWN %s = %s ONLY;", c.sweep.c_str(),
+                        fortran_e(sweep_value(c), 13, 6).c_str());
+    // The IPK = 1 split makes the line too long for the page: then two lines.
+    const bool wrap = verdict.size() + 1 + where.size() > static_cast<std::size_t>(page_width);
+    std::string s = verdict + (wrap ? "\n           " : " ") + where + "\n";
     s += printf_string(
         "           THE SWEEP OF %s FROM %s TO %s (BELOW%s) FINDS %d FLUTTER"
         " BOUNDAR%s\n",

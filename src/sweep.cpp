@@ -477,8 +477,7 @@ SweepResult sweep(const Case& c, const CaseResult& base, int nthreads)
     res.rounds = refine(c, eval, res.points);
     res.boundaries = boundaries(eval, res.points);
     res.crossings = resonance_crossings(c, c.swfrom, c.swto, 0.0);
-    res.modes_at_deck_value = static_cast<int>(base.eigen.modes.size());
-    for (const FlutterMode& m : base.eigen.modes) res.unstable_at_deck_value += m.stable ? 0 : 1;
+    res.at_deck_value = unstable_count(base);
     return res;
 }
 

@@ -86,8 +86,8 @@ struct SweepResult {
     std::vector<ResonanceCrossing> crossings;  // offset 0, in sweep order
     int rounds = 0;                            // refinement rounds that added nodes
     // The verdict at the deck's own value of the swept variable (the case's
-    // own run): eigenvalues with Im p < 0, of how many.
-    int unstable_at_deck_value = 0, modes_at_deck_value = 0;
+    // own run): eigenvalues with Im p < 0, of how many, how many consistent.
+    UnstableCount at_deck_value;
 };
 
 // How many of a node's least stable eigenvalues the V-g picture draws: the

@@ -4,13 +4,24 @@
 // with 8 blades instead of 24 so that the dense reference runs in seconds;
 // mistuning alternates GAMMA = +0.02, -0.02 round the wheel (blade 1 +0.02).
 #include "analysis.hpp"
+#include "deck.hpp"
+#include "deck.hpp"
 #include "listing.hpp"
 #include "parallel.hpp"
 #include "studies.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 using namespace mistflut;
 
@@ -210,7 +221,7 @@ TEST(SweepListing, SigmafVerdictIsThatOfTheDecksBlades)
     c.nmc = 10;
     c.sigmaf = 0.003;
     SweepResult sw;
-    sw.modes_at_deck_value = 8;
+    sw.at_deck_value.modes = 8;
     const std::string text =
         studies_listing(c, Studies{false, {}, true, sw, false, {}, nullptr, false, {}});
     EXPECT_NE(text.find("OF THE DECK'S OWN BLADES (GAMMA) ONLY"), std::string::npos) << text;
@@ -220,3 +231,65 @@ TEST(SweepListing, SigmafVerdictIsThatOfTheDecksBlades)
 }
 
 }  // namespace
+
+// IPK = 1, NPK = 1 swept in AMU: the six TP125 blades of
+// reference_cases/forced_held_speed.nml with ETA 0.44 (no forcing, no Monte
+// Carlo), where at the deck's own AMU the one consistent mode is stable and a
+// report-form root has Im p < 0 (the premise, asserted). Expected: the swept
+// verdict splits its count as a single case's does, with the numbers counted
+// here from the deck value's eigenvalues (pk_iterations > 0: consistent;
+// Im p < 0: unstable); every node's MIN IM P is the least Im p of that
+// node's consistent modes, rerun here (the same computation: equal), so a
+// report-form root never makes a node flutter, and the sweep section says
+// so.
+TEST(SweepListing, PkVerdictSplitsConsistentFromReportFormRoots)
+{
+    const std::string path = std::string(MF_SOURCE_DIR) + "/reference_cases/forced_held_speed.nml";
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    Case c = read_deck(text.str(), path, 1).at(0);
+    c.iforce = 0;
+    c.nmc = 0;
+    c.eta = 0.44;
+    c.npk = 1;
+    c.sweep = "AMU";
+    c.swfrom = 0.7;
+    c.swto = 0.8;
+    c.nsweep = 3;
+    ASSERT_EQ(c.ipk, 1);
+    const CaseResult base = analyse_case(c);
+    int consistent = 0, consistent_unstable = 0, report_unstable = 0;
+    for (const FlutterMode& m : base.eigen.modes) {
+        const bool followed = m.pk_iterations > 0;
+        consistent += followed ? 1 : 0;
+        consistent_unstable += followed && m.p.imag() < 0.0 ? 1 : 0;
+        report_unstable += !followed && m.p.imag() < 0.0 ? 1 : 0;
+    }
+    const int modes = static_cast<int>(base.eigen.modes.size());
+    ASSERT_EQ(consistent, 1);
+    ASSERT_EQ(consistent_unstable, 0);  // the premise: only a report-form root flutters
+    ASSERT_GT(report_unstable, 0);
+    const SweepResult sw = sweep(c, base, 1);
+    const std::string listing =
+        studies_listing(c, Studies{false, {}, true, sw, false, {}, nullptr, false, {}});
+    char expected[160];
+    std::snprintf(expected, sizeof expected,
+                  "  VERDICT: FLUTTER (%d OF %d EIGENVALUES WITH IM P < 0: %d OF %d CONSISTENT, %d "
+                  "OF %d AT THE REPORT FORM)\n           AT THE DECK'S OWN AMU",
+                  consistent_unstable + report_unstable, modes, consistent_unstable, consistent,
+                  report_unstable, modes - consistent);
+    EXPECT_NE(listing.find(expected), std::string::npos) << expected << "\n" << listing;
+    EXPECT_NE(listing.find("MIN IM P AT EACH POINT: THE LEAST STABLE OF ITS NPK = 1"),
+              std::string::npos);
+    ASSERT_GE(sw.points.size(), 3u);
+    for (const SweepPoint& p : sw.points) {
+        const CaseResult r = analyse_case(with_sweep_value(c, p.value), &base);
+        double least = 1e300;
+        for (const FlutterMode& m : r.eigen.modes)
+            if (m.pk_iterations > 0) least = std::min(least, m.p.imag());
+        EXPECT_EQ(p.least.min_damping, least) << p.value;
+        EXPECT_GT(p.least.min_damping, 0.0) << p.value;  // hence no boundary
+    }
+    EXPECT_TRUE(sw.boundaries.empty());
+}
