@@ -7,6 +7,7 @@
 // through the case's own eigen driver or its own forced response.
 #include "arrangement.hpp"
 #include "forced.hpp"
+#include "tp125_deck.hpp"
 
 #include <gtest/gtest.h>
 
@@ -36,8 +37,8 @@ std::string torsion_deck()
 {
     std::ostringstream s;
     s.precision(17);
-    s << "TORSION\n&CASE NBLADE = 6, FREF = 1000., SOVERC = 0.8134, STAGGR = 29.75, MACH = 0.795,"
-         " RFREQ = 1.79, ETA = 0.44, AMU = 0.76, IVEC = 2, IARR = 1, NARR = 20,";
+    s << "TORSION\n&CASE NBLADE = 6, FREF = 1000.," << tp125_deck::cascade
+      << " IVEC = 2, IARR = 1, NARR = 20,";
     for (int k = 0; k < 6; ++k)
         s << " GAMMA(" << k + 1 << ") = " << gamma6[k] << ", DPI(" << k + 1 << ") = " << dpi6[k]
           << ",";

@@ -10,6 +10,7 @@
 #include "listing_forced.hpp"
 #include "monte_carlo_test_util.hpp"
 #include "strips.hpp"
+#include "tp125_deck.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,9 +22,6 @@
 using namespace mistflut;
 
 namespace {
-
-const char* const tp125 =
-    " SOVERC = 0.8134, STAGGR = 29.75, MACH = 0.795, RFREQ = 1.79, ETA = 0.44, AMU = 0.76,";
 
 Case one_case(const std::string& text)
 {
@@ -40,8 +38,8 @@ Case torsion_case(const std::string& extra = "")
     for (int k = 1; k <= 6; ++k)
         g << " GAMMA(" << k << ") = " << 0.03 * std::sin(2.1 * k) << ", DPI(" << k
           << ") = " << 0.004 + 0.0003 * k << ",";
-    return one_case("PK\n&CASE NBLADE = 6, FREF = 1000.," + std::string(tp125) + g.str() +
-                    " IPK = 1, IFORCE = 1, EO = 2, FEXCA = (0.8,0.3)," + extra + " /\n");
+    return one_case("PK\n&CASE NBLADE = 6, FREF = 1000.," + std::string(tp125_deck::cascade) +
+                    g.str() + " IPK = 1, IFORCE = 1, EO = 2, FEXCA = (0.8,0.3)," + extra + " /\n");
 }
 
 // The load circulant (mu/lam0^2) E C E^-1 at Omega from Smith's coefficients
@@ -320,16 +318,13 @@ TEST(ForcedPk, OneStripTwistModeIsTheTorsionBladeWithHeldSpeed)
     }
     const std::string forced =
         " IPK = 1, IFORCE = 1, EO = 2, NMC = 3, SIGMAF = 0.01, ISEED = 3, IWORST = 1,";
-    const Case torsion = one_case("T\n&CASE NBLADE = 6, FREF = 1000.," + std::string(tp125) +
-                                  g1.str() + forced + " FEXCA = (0.8,0.3) /\n");
-    std::ostringstream strip;
-    strip.precision(17);
-    strip << "S\n&CASE NBLADE = 6, FREF = 1000., IBLADE = 3, NSTRIP = 1, NMODE = 1,"
-          << " FMODE = 1000., GMASS = 1., AMODE(1,1) = 1., SDR = 1., SCHORD = 1., SRHO = "
-          << 0.76 / pi
-          << ", SSOVERC = 0.8134, SSTAGGR = 29.75, SMACH = 0.795, SRFREQ = 1.79, SETA = 0.44,"
-          << g3.str() << forced << " FEXCM(1) = (0.8,0.3) /\n";
-    const Case s = one_case(strip.str());
+    const Case torsion = one_case("T\n&CASE NBLADE = 6, FREF = 1000.," +
+                                  std::string(tp125_deck::cascade) + g1.str() + forced +
+                                  " FEXCA = (0.8,0.3) /\n");
+    const Case s = one_case(
+        "S\n&CASE NBLADE = 6, FREF = 1000., IBLADE = 3, NSTRIP = 1, NMODE = 1,"
+        " FMODE = 1000., GMASS = 1., AMODE(1,1) = 1.," +
+        tp125_deck::strip() + g3.str() + forced + " FEXCM(1) = (0.8,0.3) /\n");
     const ForcedStudy a = forced_study(s, analyse_case(s), 1);
     const ForcedStudy b = forced_study(torsion, analyse_case(torsion), 2);
     auto rel = [](double x, double y) { return std::fabs(x - y) / std::fabs(y); };

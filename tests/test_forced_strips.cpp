@@ -8,6 +8,7 @@
 // stiffness written here. The deck rules of FEXCM are checked by their
 // messages and the card form against the NAMELIST form.
 #include "forced_study.hpp"
+#include "tp125_deck.hpp"
 
 #include <gtest/gtest.h>
 
@@ -34,19 +35,6 @@ std::string read_error(const std::string& text)
     }
     return "";
 }
-
-// The TP125 cascade on one strip of chord 1 m and width 1 m at density
-// AMU/pi, so that pi rho c^4 / J0 = AMU with J0 = 1 kg m^2 (test_strips.cpp).
-std::string tp125_strip()
-{
-    std::ostringstream s;
-    s.precision(17);
-    s << " SDR = 1., SCHORD = 1., SRHO = " << 0.76 / pi
-      << ", SSOVERC = 0.8134, SSTAGGR = 29.75, SMACH = 0.795, SRFREQ = 1.79, SETA = 0.44,";
-    return s.str();
-}
-const char* const tp125_cascade =
-    " SOVERC = 0.8134, STAGGR = 29.75, MACH = 0.795, RFREQ = 1.79, ETA = 0.44, AMU = 0.76,";
 
 // Relative difference |a - b| / |b|.
 double rel(double a, double b) { return std::fabs(a - b) / std::fabs(b); }
@@ -90,12 +78,12 @@ TEST(ForcedStrips, PureTwistModeIsTheTorsionBlade)
     }
     const std::string forced = " IFORCE = 1, EO = 3, NMC = 4, SIGMAF = 0.01, ISEED = 3,";
     const Case torsion = one_case("TORSION\n&CASE NBLADE = 12, FREF = 1000.," +
-                                  std::string(tp125_cascade) + g1.str() + forced +
+                                  std::string(tp125_deck::cascade) + g1.str() + forced +
                                   " FEXCA = (0.8,0.3) /\n");
     const Case strip = one_case(
         "STRIP\n&CASE NBLADE = 12, FREF = 1000., IBLADE = 3, NSTRIP = 1,"
         " NMODE = 1, FMODE = 1000., GMASS = 1., AMODE(1,1) = 1.," +
-        tp125_strip() + g3.str() + forced + " FEXCM(1) = (0.8,0.3) /\n");
+        tp125_deck::strip() + g3.str() + forced + " FEXCM(1) = (0.8,0.3) /\n");
     ASSERT_EQ(strip.fexcm.size(), 1u);
     const ForcedStudy a = forced_study(strip, analyse_case(strip), 1);
     const ForcedStudy b = forced_study(torsion, analyse_case(torsion), 1);
@@ -134,12 +122,12 @@ TEST(ForcedStrips, UncoupledFlapAndTwistModesAreTheSection)
     section.precision(17);
     strip.precision(17);
     section << "SECTION\n&CASE NBLADE = 12, FREF = 1000., IBLADE = 2, FBEND = 600., RALPHA = " << ra
-            << "," << tp125_cascade << g2.str() << forced << " FEXCH = (" << fh.real() << ","
+            << "," << tp125_deck::cascade << g2.str() << forced << " FEXCH = (" << fh.real() << ","
             << fh.imag() << "), FEXCA = (" << fa.real() << "," << fa.imag() << ") /\n";
     const double scale = ra * ra;  // J0 / GMASS(1)
     strip << "STRIP\n&CASE NBLADE = 12, FREF = 1000., IBLADE = 3, NSTRIP = 1, NMODE = 2,"
           << " FMODE = 600., 1000., GMASS = " << 1.0 / (ra * ra) << ", 1.,"
-          << " QMODE(1,1) = 1., AMODE(1,2) = 1.," << tp125_strip() << g3.str() << forced
+          << " QMODE(1,1) = 1., AMODE(1,2) = 1.," << tp125_deck::strip() << g3.str() << forced
           << " FEXCM(1) = (" << scale * fh.real() << "," << scale * fh.imag() << "), FEXCM(2) = ("
           << scale * fa.real() << "," << scale * fa.imag() << ") /\n";
     const Case a = one_case(strip.str()), b = one_case(section.str());

@@ -10,6 +10,7 @@
 #include "pk.hpp"
 #include "strip_plots.hpp"
 #include "strips.hpp"
+#include "tp125_deck.hpp"
 
 #include <gtest/gtest.h>
 
@@ -146,10 +147,9 @@ TEST(Strips, PureTwistModeIsTheTorsionBlade)
         g1 << " GAMMA(" << k << ") = " << gamma << ", DPI(" << k << ") = 0.0044,";
         g3 << " GAMMAM(" << k << ",1) = " << gamma << ", DPIM(" << k << ",1) = 0.0044,";
     }
-    const Case torsion = one_case(
-        "TORSION\n&CASE NBLADE = 12, FREF = 1000., SOVERC = 0.8134, STAGGR = 29.75, MACH = 0.795,"
-        " RFREQ = 1.79, ETA = 0.44, AMU = 0.76, IVEC = 2," +
-        g1.str() + " /\n");
+    const Case torsion = one_case("TORSION\n&CASE NBLADE = 12, FREF = 1000.," +
+                                  std::string(tp125_deck::cascade) + " IVEC = 2," + g1.str() +
+                                  " /\n");
     const Case strip = one_case(strip_deck(
         12, {1000.0}, {1.0}, 1, [&](int) { return tp125_strip(1.0, 0.76 / pi, {0.0}, {1.0}); },
         g3.str()));
