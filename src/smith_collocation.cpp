@@ -172,19 +172,6 @@ void kernel_rows_direct(const KernelFit& kf, const LogTransform& lt, int N, cplx
     }
 }
 
-// Flow-independent integrals of the kernel's part of the rows for N terms, so that row i
-// of it is a sum over the fit coefficients (P: p_k, R on side sd: r_k):
-//     sum_k p_k qlog[i][k][j] + sum_sd sum_k r_k qreg[sd][i][k][j],
-//     qlog = int_0^pi T_k(x) log|x| b_j/2 dth  (exact: T_k(x) is a cosine polynomial of degree
-//            k, its coefficients by T_{k+1} = 2 x T_k - T_{k-1}, x = (cos th - cos th_i)/2),
-//     qreg = int_side T_k(t(x)) b_j/2 dth      (Gauss-Legendre as kernel_rows_direct, with the
-//            points for capR coefficients, so at least as many).
-// For fits of up to capP (P) and capR (R) coefficients (capacity_class).
-struct LevelTable {
-    int N = 0, capP = 0, capR = 0;
-    std::vector<double> qlog, qreg[2];  // [(i * cap + k) * N + j]
-};
-
 LevelTable build_level_table(int N, int capP, int capR)
 {
     LevelTable t;
@@ -293,47 +280,6 @@ std::shared_ptr<const LevelTable> level_table(int N, int np, int nr)
         }
     }
     return std::make_shared<const LevelTable>(build_level_table(N, capP, capR));
-}
-
-// Columns j0 .. j0 + W - 1 of one row of the kernel's part: the sum over the fit coefficients
-// of P, R_+ and R_- (in that order, k ascending: the same order for any W) times the table
-// rows base[set] (stride N), W real and W imaginary accumulators in registers.
-template <int W>
-inline void tabulated_columns(const std::vector<cplx>* const coef[3], const double* const base[3],
-                              int N, int j0, cplx* row)
-{
-    double rr[W] = {}, ri[W] = {};
-    for (int set = 0; set < 3; ++set) {
-        const std::vector<cplx>& c = *coef[set];
-        const double* q = base[set] + j0;
-        for (size_t k = 0; k < c.size(); ++k, q += N) {
-            const double cr = c[k].real(), ci = c[k].imag();
-            for (int jj = 0; jj < W; ++jj) {
-                rr[jj] += cr * q[jj];
-                ri[jj] += ci * q[jj];
-            }
-        }
-    }
-    for (int jj = 0; jj < W; ++jj) row[j0 + jj] += cplx(rr[jj], ri[jj]);
-}
-
-// The kernel's part of every row from the table: eight columns at a time (the table's k rows
-// are read once per eight columns, one cache line), then four, then one. Not an AVX2 clone:
-// with one in this file the directly integrated rows (N > 40) came out 20 % slower.
-void kernel_rows_tabulated(const KernelFit& kf, const LevelTable& t, cplx* a, int lda)
-{
-    const int N = t.N;
-    const std::vector<cplx>* const coef[3] = {&kf.logc.c, &kf.reg[0].c, &kf.reg[1].c};
-    for (int i = 0; i < N; ++i) {
-        const double* const base[3] = {&t.qlog[size_t(i) * t.capP * N],
-                                       &t.qreg[0][size_t(i) * t.capR * N],
-                                       &t.qreg[1][size_t(i) * t.capR * N]};
-        cplx* row = a + size_t(i) * lda;
-        int j0 = 0;
-        for (; j0 + 8 <= N; j0 += 8) tabulated_columns<8>(coef, base, N, j0, row);
-        for (; j0 + 4 <= N; j0 += 4) tabulated_columns<4>(coef, base, N, j0, row);
-        for (; j0 < N; ++j0) tabulated_columns<1>(coef, base, N, j0, row);
-    }
 }
 
 // Gauss points of a bordered mode's constraint int e^{-i aX0 X0} J dX0 beyond 2N: the

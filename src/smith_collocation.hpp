@@ -46,6 +46,23 @@ struct LogTransform {
 };
 LogTransform log_transform(const KernelFit& kf);
 
+// Flow-independent integrals of the kernel's part of the rows for N terms, so that row i
+// of it is a sum over the fit coefficients (P: p_k, R on side sd: r_k):
+//     sum_k p_k qlog[i][k][j] + sum_sd sum_k r_k qreg[sd][i][k][j],
+//     qlog = int_0^pi T_k(x) log|x| b_j/2 dth  (exact: T_k(x) is a cosine polynomial of degree
+//            k, its coefficients by T_{k+1} = 2 x T_k - T_{k-1}, x = (cos th - cos th_i)/2),
+//     qreg = int_side T_k(t(x)) b_j/2 dth      (Gauss-Legendre as kernel_rows_direct, with the
+//            points for capR coefficients, so at least as many).
+// For fits of up to capP (P) and capR (R) coefficients (capacity_class).
+struct LevelTable {
+    int N = 0, capP = 0, capR = 0;
+    std::vector<double> qlog, qreg[2];  // [(i * cap + k) * N + j]
+};
+
+// The kernel's part of every row, a (leading dimension lda), from the table: the sums over
+// the fit coefficients of P, R_+ and R_- (smith_rows.cpp, an AVX2 clone of its own).
+void kernel_rows_tabulated(const KernelFit& kf, const LevelTable& t, cplx* a, int lda);
+
 // Solves the collocation system with N terms for the upwashes v0[r] + v1[r] X, r < nrhs.
 // Returns the series coefficients, N per rhs (rhs r at [r * N]).
 std::vector<cplx> solve_fitted(const Flow& f, const KernelFit& kf, const LogTransform& lt, int N,

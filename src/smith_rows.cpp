@@ -1,0 +1,58 @@
+// The collocation rows from the flow-independent tables (smith_collocation.hpp): the sums
+// over the kernel fits' coefficients that dominate a tabulated solve (docs/theory.md §4.11,
+// §4.14).
+#include "smith_collocation.hpp"
+
+namespace mistflut {
+namespace smith_detail {
+
+namespace {
+
+// Columns j0 .. j0 + W - 1 of one row of the kernel's part: the sum over the fit coefficients
+// of P, R_+ and R_- (in that order, k ascending: the same order for any W) times the table
+// rows base[set] (stride N), W real and W imaginary accumulators in registers.
+template <int W>
+inline void tabulated_columns(const std::vector<cplx>* const coef[3], const double* const base[3],
+                              int N, int j0, cplx* row)
+{
+    double rr[W] = {}, ri[W] = {};
+    for (int set = 0; set < 3; ++set) {
+        const std::vector<cplx>& c = *coef[set];
+        const double* q = base[set] + j0;
+        for (size_t k = 0; k < c.size(); ++k, q += N) {
+            const double cr = c[k].real(), ci = c[k].imag();
+            for (int jj = 0; jj < W; ++jj) {
+                rr[jj] += cr * q[jj];
+                ri[jj] += ci * q[jj];
+            }
+        }
+    }
+    for (int jj = 0; jj < W; ++jj) row[j0 + jj] += cplx(rr[jj], ri[jj]);
+}
+
+}  // namespace
+
+// Eight columns at a time (the table's k rows are read once per eight columns, one cache
+// line), then four, then one. Compiled for the baseline and AVX2 (MF_SIMD_CLONES): the W
+// accumulators are independent lanes, the same products and sums in the same order in both
+// clones, so the bits do not depend on the processor. In a file of its own because with the
+// clone in smith_collocation.cpp the directly integrated rows (N > 40) came out 20 % slower.
+MF_SIMD_CLONES void kernel_rows_tabulated(const KernelFit& kf, const LevelTable& t, cplx* a,
+                                          int lda)
+{
+    const int N = t.N;
+    const std::vector<cplx>* const coef[3] = {&kf.logc.c, &kf.reg[0].c, &kf.reg[1].c};
+    for (int i = 0; i < N; ++i) {
+        const double* const base[3] = {&t.qlog[size_t(i) * t.capP * N],
+                                       &t.qreg[0][size_t(i) * t.capR * N],
+                                       &t.qreg[1][size_t(i) * t.capR * N]};
+        cplx* row = a + size_t(i) * lda;
+        int j0 = 0;
+        for (; j0 + 8 <= N; j0 += 8) tabulated_columns<8>(coef, base, N, j0, row);
+        for (; j0 + 4 <= N; j0 += 4) tabulated_columns<4>(coef, base, N, j0, row);
+        for (; j0 < N; ++j0) tabulated_columns<1>(coef, base, N, j0, row);
+    }
+}
+
+}  // namespace smith_detail
+}  // namespace mistflut
