@@ -34,7 +34,8 @@ add_subdirectory(compare)
 
 # One library per routine family.
 add_library(mf_smith STATIC src/smith.cpp src/smith_numerics.cpp src/smith_flow.cpp
-            src/smith_kernel.cpp src/smith_collocation.cpp src/smith_rows.cpp)
+            src/smith_kernel.cpp src/smith_collocation.cpp src/smith_rows.cpp
+            src/smith_tail.cpp)
 target_include_directories(mf_smith PUBLIC src)
 # Smith's routine at -O3: its fixed-length loops (table rows, Horner chains, LU eliminations)
 # are then unrolled and vectorised lane by lane; no reassociation (no fast math, no FMA), so

@@ -33,8 +33,6 @@ constexpr double kLimitMode = 1e-3;
 // A bordered mode whose rank-one amplitude G0 is below kNullG0 (1 + kap^2) carries nothing
 // (aY = 0): it is left ordinary.
 constexpr double kNullG0 = 1e-12;
-// Direct sums of the tail (|q| < 0.35) need G_N up to this N (q^N below 1e-18 by then).
-constexpr int kDirectTerms = 40;
 // Terms below 2^-60 of the largest are dropped from the tabulated polynomials (|x| <= 1):
 // below the rounding of the sum.
 constexpr double kDropBelow = 0x1p-60;
@@ -242,14 +240,15 @@ struct TailInX {
     }
 }
 
-// gpoly: G_N = sum_j F_j (hN)^-j for N < max(n1, kDirectTerms) + 1, the weights below
+// gpoly: G_N = sum_j F_j (hN)^-j for N < n1 (the explicit modes' terms that the expansion
+// zone takes off Li_j; the directly summed zone uses the shared sums of smith_tail.cpp), the weights below
 // kDropBelow of the largest left out (at large N only the first few j count), and trailing
 // powers of x likewise.
 [[gnu::always_inline]] inline void direct_sum_polynomials(const Flow& f, const TailInX& t,
                                                           TailSums& G)
 {
     const int J = f.jt;
-    const size_t count = size_t(std::max(f.n1, kDirectTerms) + 1);
+    const size_t count = size_t(f.n1);
     G.c.clear();
     G.c.reserve(count * size_t(J + 1));
     G.at.assign(1, 0);  // G_0: empty (never used)

@@ -20,15 +20,6 @@ namespace smith_detail {
 
 namespace {
 
-// Where the tail sums switch method, in |q| = e^{Re w}: below kDirectQ the direct sum
-// (q^N falls by 4 per term, 1e-18 after 30 terms); where the expansion would need a 2 pi i
-// shift (|Im w| >= pi), the direct sum still below kShiftedDirectQ (1e-18 after 40 terms).
-constexpr double kDirectQ = 0.25;
-constexpr double kShiftedDirectQ = 0.35;
-// The direct sums stop when |q^N|^2 falls below this (|q^N| < 1e-18, below rounding).
-constexpr double kDirectStop = 1e-36;
-// At most this many terms of a direct tail sum.
-constexpr int kDirectMax = 200;
 // The tail's pole coefficient must equal C0 to 1e-9 relative (squared here): a check that
 // the contour coefficients and the explicit modes are consistent.
 constexpr double kPoleCheck = 1e-18;
@@ -128,18 +119,7 @@ void tail_sums(const Flow& f, cplx q, cplx wraw, double ax, cplx out[kTailOrder 
     // its partial sums would leave the rounding of Li_j, amplified by the weights F_j h^-j.
     const bool short_sum = f.n1 > kDoubleTail && std::pow(aq, f.n1 + kDirectMax) < 1e-18;
     if (aq < kDirectQ || (std::abs(wraw.imag()) >= pi && aq < kShiftedDirectQ) || short_sum) {
-        for (int j = 0; j <= J; ++j) out[j] = 0.0;
-        cplx qn = std::pow(q, f.n1);
-        for (int N = f.n1; N < f.n1 + kDirectMax; ++N) {
-            double inv = 1.0;
-            const double r = 1.0 / N;
-            for (int j = 0; j <= J; ++j) {
-                out[j] += qn * inv;
-                inv *= r;
-            }
-            if (std::norm(qn) < kDirectStop) break;
-            qn *= q;
-        }
+        direct_sums(q, f.n1, J, out);
         if (!keep_log) add_log_part(wraw, ax, J, out);
         return;
     }
@@ -232,34 +212,41 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
     return sum;
 }
 
-// The tail's sum over N >= n1 in direction si at x (without the factor e^{i psi}/s), its
-// pole part -1/w in *pole when separate (0 otherwise), lacc = the lpoly value.
-[[gnu::always_inline]] inline cplx tail_direction(const Flow& f, double x, int side, int si,
-                                                  cplx zeta_s, double y, cplx lacc, cplx* pole,
-                                                  bool* log_kept)
+// sum_j F_j(y) h^-j S_j, the tail of direction si weighted by the phase's own F_j.
+[[gnu::always_inline]] inline cplx weighted_tail(const Flow& f, int side, int si, double y,
+                                                 const cplx S[])
 {
-    const double sigma = si == 0 ? 1.0 : -1.0;
-    const cplx wraw = kI * sigma * f.h * zeta_s;
-    const double aq = std::exp(wraw.real());
-    const cplx q = std::polar(aq, wraw.imag());
+    cplx F[kTailOrder + 1];
+    tail_weights(f, side, si, y, F);
+    cplx acc = 0.0;
+    double hj = 1.0;
+    for (int j = 0; j <= f.jt; ++j) {
+        acc += times(F[j], hj * S[j]);
+        hj /= f.h;
+    }
+    return acc;
+}
+
+// The tail's sum over N >= n1 in direction si at x (without the factor e^{i psi}/s), its
+// pole part -1/w in *pole when separate (0 otherwise), lacc = the lpoly value; ts the
+// direction's phase-independent sample (tail_sample).
+[[gnu::always_inline]] inline cplx tail_direction(const Flow& f, double x, int side, int si,
+                                                  const TailSample& ts, double y, cplx lacc,
+                                                  cplx* pole, bool* log_kept)
+{
+    const cplx wraw = ts.w, q = ts.q;
     cplx acc = 0.0;
     *pole = 0.0;
-    const TailSums& G = f.gpoly[side][si];
-    const bool shifted = std::abs(wraw.imag()) >= pi;
-    if (f.n1 <= kDoubleTail && (aq < kDirectQ || (shifted && aq < kShiftedDirectQ))) {
-        // sum_{N >= n1} q^N G_N(x) directly, and the log|x| part of the Li_j (also where
-        // the expansion would need a 2 pi i shift, a slow path, while |q| < kShiftedDirectQ)
-        cplx qn = q;
-        for (int N = 1; N < f.n1; ++N) qn = times(qn, q);
-        for (size_t N = size_t(f.n1); N < G.count(); ++N) {
-            acc += times(qn, G(N, x));
-            if (std::norm(qn) < kDirectStop) break;
-            qn = times(qn, q);
-        }
+    if (ts.direct) {
+        // sum_{N >= n1} q^N G_N(x) = sum_j F_j h^-j S_j with the shared S_j, and the log|x|
+        // part of the Li_j (also where the expansion would need a 2 pi i shift, a slow path,
+        // while |q| < kShiftedDirectQ)
+        acc = weighted_tail(f, side, si, y, ts.s);
         if (!*log_kept) acc -= lacc * std::log(std::abs(x));
-    } else if (f.n1 <= kDoubleTail && !shifted) {
+    } else if (f.n1 <= kDoubleTail && std::abs(wraw.imag()) < pi) {
         // unshifted expansion about w = 0: Z(x) less the explicit modes' terms
         acc = poly_at(f.zpoly[side][si], x);
+        const TailSums& G = f.gpoly[side][si];
         cplx qn = q;
         for (int N = 1; N < f.n1; ++N) {
             acc -= times(qn, G(size_t(N), x));
@@ -268,15 +255,9 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
         *pole = -1.0 / wraw;
         *log_kept = false;
     } else {
-        cplx F[kTailOrder + 1];
-        tail_weights(f, side, si, y, F);
         cplx S[kTailOrder + 1];
         tail_sums(f, q, wraw, std::abs(x), S, pole, *log_kept);
-        double hj = 1.0;
-        for (int j = 0; j <= f.jt; ++j) {
-            acc += F[j] * hj * S[j];
-            hj /= f.h;
-        }
+        acc = weighted_tail(f, side, si, y, S);
     }
     return acc;
 }
@@ -300,7 +281,8 @@ cplx log_coefficient(const Flow& f, double x)
 
 // kernel_regular for a fixed keep_direct_log (the common case compiles without the flag).
 template <bool Keep>
-[[gnu::always_inline]] inline cplx kernel_regular_fixed(const Flow& f, double x, cplx* logc_out)
+[[gnu::always_inline]] inline cplx kernel_regular_fixed(const Flow& f, double x, cplx* logc_out,
+                                                        const TailSample* ts)
 {
     const int side = x > 0.0 ? 0 : 1;
     const double t = f.sx * x / f.a2, y = f.cx * f.bm * std::abs(x) / f.a2;
@@ -314,7 +296,10 @@ template <bool Keep>
         const cplx lacc = poly_at(f.lpoly[side][si], x);
         cplx pole;
         bool log_kept = Keep;
-        const cplx acc = tail_direction(f, x, side, si, zeta_s, y, lacc, &pole, &log_kept);
+        TailSample own;
+        if (!ts) own = tail_sample(f, x, si);
+        const cplx acc =
+            tail_direction(f, x, side, si, ts ? ts[si] : own, y, lacc, &pole, &log_kept);
         // e^{i psi}, psi = phi x + u* zeta_s, as the square of e^{i psi/2}
         const cplx psi = f.phi * x + f.ustar * zeta_s;
         const cplx ehalf = std::exp(0.5 * kI * psi);
@@ -340,10 +325,11 @@ template <bool Keep>
     return sum;
 }
 
-MF_SIMD_CLONES cplx kernel_regular(const Flow& f, double x, cplx* logc_out, bool keep_direct_log)
+MF_SIMD_CLONES cplx kernel_regular(const Flow& f, double x, cplx* logc_out, bool keep_direct_log,
+                                   const TailSample* ts)
 {
-    return keep_direct_log ? kernel_regular_fixed<true>(f, x, logc_out)
-                           : kernel_regular_fixed<false>(f, x, logc_out);
+    return keep_direct_log ? kernel_regular_fixed<true>(f, x, logc_out, ts)
+                           : kernel_regular_fixed<false>(f, x, logc_out, ts);
 }
 
 namespace {
@@ -413,14 +399,16 @@ KernelFit fit_kernel(const Flow& f)
     KernelFit k;
     bool truncated = false;
     k.logc = split_log_coefficient(f, &truncated);
+    const std::shared_ptr<SharedTail> tail = shared_tail(f);
     for (int side = 0; side < 2; ++side) {
         const double lo = side == 0 ? 0.0 : -1.0;
-        k.reg[side] = adaptive_fit(
-            [&](double x) {
+        k.reg[side] = adaptive_fit_indexed(
+            [&](double x, int l, int i) {
                 // with a truncated P the direct sums keep their (large) log part: it is not
                 // subtracted here only to be added back
                 cplx lc;
-                const cplx r = kernel_regular(f, x, &lc, truncated);
+                const TailSample* ts = tail ? shared_samples(*tail, f, l, side, i) : nullptr;
+                const cplx r = kernel_regular(f, x, &lc, truncated, ts);
                 return r + (lc - k.logc(x)) * std::log(std::abs(x));
             },
             lo, lo + 1.0);

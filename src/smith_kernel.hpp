@@ -4,6 +4,7 @@
 // Chebyshev fits (smith_kernel.cpp). c = U = rho = 1 throughout; x = X - X0 along the chord.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,14 @@ constexpr double kLimitBeta = 1e-6;
 // Tail sums in double precision up to this n1, long double beyond: the partial sums over
 // the explicit modes nearly cancel Li_j, losing about log10(n1^J) digits.
 constexpr int kDoubleTail = 32;
+
+// Where the tail sums switch method, in |q| = e^{Re w}: below kDirectQ the direct sum
+// (q^N falls by 4 per term, 1e-18 after 30 terms); where the expansion would need a 2 pi i
+// shift (|Im w| >= pi), the direct sum still below kShiftedDirectQ (1e-18 after 40 terms).
+constexpr double kDirectQ = 0.25;
+constexpr double kShiftedDirectQ = 0.35;
+// The direct sums stop when |q^N|^2 falls below this (|q^N| < 1e-18, below rounding).
+constexpr double kDirectStop = 1e-36;
 
 // zeta(n) for every n the polylogarithm expansions use.
 using KernelZeta = ZetaTable<-kLiTerms, kTailOrder + 1>;
@@ -79,7 +88,7 @@ struct Flow {
     bool near_resonance = false;
     // The tail as polynomials in x on each side (tail_polynomials): w = wc x, y = yc x,
     // lpoly: P's part -sum_{j>=1} F_j h^-j w^{j-1}/(j-1)!; gpoly[N]: G_N = sum_j F_j (hN)^-j
-    // (degree jt, N < gpoly size); zpoly: sum_j F_j h^-j times Li_j(e^w) without its log|x|
+    // (degree jt, N < n1: the explicit modes' terms taken off Li_j); zpoly: sum_j F_j h^-j times Li_j(e^w) without its log|x|
     // and pole parts (the expansion about w = 0, kLiTerms terms). The last two only for
     // n1 <= kDoubleTail.
     cplx wc[2][2];
@@ -105,13 +114,39 @@ void roots(const Flow& f, cplx kap, cplx gam, cplx& kp, cplx& km);
 // f(k; x) = aY^2 e^{i aX x}/(a2 (lam + aX)) and its k-derivative.
 void fk(const Flow& f, cplx kap, cplx k, double x, cplx& val, cplx& der);
 
+// One direction (sigma) of the tail at a point x, as far as it does not depend on the phase:
+// w = i sigma h (t + i sigma y), q = e^w, whether the tail is summed directly there (|q| < 1/4,
+// or |q| < 0.35 where the expansion would need a 2 pi i shift; n1 <= kDoubleTail), and then
+// its sums s[j] = sum_{N >= n1} q^N / N^j, j = 0..jt (without the log|x| part). t, y and so q
+// depend on the geometry (s, xi, M) alone, the sums also on n1 and jt: not on beta or lam.
+struct TailSample {
+    cplx w, q;
+    bool direct = false;
+    cplx s[kTailOrder + 1];
+};
+TailSample tail_sample(const Flow& f, double x, int si);
+// S_j = sum_{N >= n1} q^N/N^j, j = 0..J, summed from q^n1 until |q^N| < 1e-18 (at most
+// kDirectMax terms).
+constexpr int kDirectMax = 200;
+void direct_sums(cplx q, int n1, int J, cplx out[]);
+// The tail samples of the kernel fits' points, shared by the phases of one cascade: the key is
+// (s, xi, M, n1, jt). shared_tail gives null when n1 > kDoubleTail or when the cache is full;
+// the kernel then computes the same samples itself (the same bits: whether a table exists never
+// changes a result). shared_samples gives the two directions at point k of fit level l on side
+// (0: [0, 1], 1: [-1, 0]), building that level on first use.
+class SharedTail;
+std::shared_ptr<SharedTail> shared_tail(const Flow& f);
+const TailSample* shared_samples(SharedTail& t, const Flow& f, int l, int side, int k);
+
 // P(x), the coefficient of log|x| in Kr(x), x != 0.
 cplx log_coefficient(const Flow& f, double x);
 // Kr(x) = K(x) - C0/x - P(x) log|x|, x != 0, without the rank-one parts of bordered modes;
 // *logc_out gets P(x) as computed beside it (the same polynomials). keep_direct_log: the
 // directly summed tail directions keep their log part (returned in Kr, left out of *logc_out),
 // so that no large P log|x| is subtracted and added back.
-cplx kernel_regular(const Flow& f, double x, cplx* logc_out, bool keep_direct_log = false);
+// ts: the two directions' tail samples at x (shared_samples), or null to compute them here.
+cplx kernel_regular(const Flow& f, double x, cplx* logc_out, bool keep_direct_log = false,
+                    const TailSample* ts = nullptr);
 
 // The kernel on the blade, split: Kr(x) = P(x) log|x| + R(x), P on [-1, 1], R on each side.
 struct KernelFit {

@@ -176,10 +176,19 @@ void chop(ChebSeries& s, double tol);
 // the routine is asked for and above the rounding of the modal sums.
 constexpr double kFitTol = 1e-14;
 
-// Chebyshev interpolant of fn on [lo, hi] from n = 27, 81, 243, 729 first-kind points (nested: each
-// level triples the last and reuses its samples) until resolved(kFitTol), then chopped.
+// Point k of the fit's level l (n = 27 * 3^l first-kind points) on [lo, hi]: the one
+// formula for every sampler of a fit, so that shared tabulations see the same x.
+inline double fit_point(double lo, double hi, int l, int k)
+{
+    return 0.5 * (lo + hi) + 0.5 * (hi - lo) * fit_level(l).tab[size_t(2 * k + 1)];
+}
+
+// Chebyshev interpolant of fn(x, l, k) (x = fit_point(lo, hi, l, k)) on [lo, hi] from
+// n = 27, 81, 243, 729 first-kind points (nested: each level triples the last and reuses its
+// samples, point k of level l being point 3k + 1 of level l + 1) until resolved(kFitTol), then
+// chopped.
 template <class Fn>
-ChebSeries adaptive_fit(Fn fn, double lo, double hi)
+ChebSeries adaptive_fit_indexed(Fn fn, double lo, double hi)
 {
     std::vector<cplx> v;
     ChebSeries s;
@@ -187,14 +196,13 @@ ChebSeries adaptive_fit(Fn fn, double lo, double hi)
     s.hi = hi;
     for (int n = 27, l = 0;; n *= 3, ++l) {
         const FitLevel& level = fit_level(l);
-        const std::vector<double>& tab = level.tab;
         std::vector<cplx> w(n);
         for (int k = 0; k < n; ++k) {
             if (n > 27 && k % 3 == 1) {
                 w[k] = v[k / 3];
                 continue;
             }
-            w[k] = fn(0.5 * (lo + hi) + 0.5 * (hi - lo) * tab[2 * k + 1]);
+            w[k] = fn(fit_point(lo, hi, l, k), l, k);
         }
         v.swap(w);
         s.c.assign(n, 0.0);
@@ -203,6 +211,13 @@ ChebSeries adaptive_fit(Fn fn, double lo, double hi)
     }
     chop(s, kFitTol);
     return s;
+}
+
+// The same for fn(x).
+template <class Fn>
+ChebSeries adaptive_fit(Fn fn, double lo, double hi)
+{
+    return adaptive_fit_indexed([&](double x, int, int) { return fn(x); }, lo, hi);
 }
 
 }  // namespace smith_detail
