@@ -6,8 +6,9 @@
 // and the tail |n| >= n1, whose amplitude times the decay e^{-(gam - |u|) y} is expanded in
 // powers of v = 1/(h N) (Taylor coefficients by a Cauchy contour integral in v). The weight
 // F_j(y) of v^j is a polynomial in y; the tail's sum over N is then sum_j F_j h^-j S_j with
-// S_j a polylogarithm tail (smith_kernel.cpp). On each side of x = 0, t, y and w are linear in
-// x, so for n1 <= kDoubleTail the whole tail is tabulated here as polynomials in x.
+// S_j a polylogarithm tail (smith_tail.cpp, shared by the phases of a cascade). On each side
+// of x = 0, t, y and w are linear in x, so P's part of the tail is a polynomial in x, built
+// here.
 #include "smith_kernel.hpp"
 
 #include <sstream>
@@ -33,9 +34,6 @@ constexpr double kLimitMode = 1e-3;
 // A bordered mode whose rank-one amplitude G0 is below kNullG0 (1 + kap^2) carries nothing
 // (aY = 0): it is left ordinary.
 constexpr double kNullG0 = 1e-12;
-// Terms below 2^-60 of the largest are dropped from the tabulated polynomials (|x| <= 1):
-// below the rounding of the sum.
-constexpr double kDropBelow = 0x1p-60;
 
 // The contour points z_p = e^{2 pi i (p + 1/2)/kContour} and z_p^-k, k <= kTailOrder (by
 // products, as the Taylor coefficients need them). Built once per process, immutable.
@@ -200,31 +198,25 @@ MF_SIMD_CLONES void tail_coefficients(Flow& f, int si)
 }
 
 // One side and sigma of the tail as polynomials in x: a[j][d] = fy[j][d] yc^d (the
-// coefficients of F_j in x, also split into real and imaginary parts) and wk[k] = wc^k/k!.
+// coefficients of F_j in x) and wk[k] = wc^k/k!, w = wc x.
 struct TailInX {
-    cplx wc;
-    double sg;  // |x| = sg x
     cplx a[kTailOrder + 1][kTailOrder + 1];
-    double ar[kTailOrder + 1][kTailOrder + 1], ai[kTailOrder + 1][kTailOrder + 1];
-    cplx wk[kLiTerms + 1];
+    cplx wk[kTailOrder + 1];
 };
 
 [[gnu::always_inline]] inline void tail_in_x(const Flow& f, int side, int si, TailInX& t)
 {
     const double sigma = si == 0 ? 1.0 : -1.0;
-    t.sg = side == 0 ? 1.0 : -1.0;
-    t.wc = kI * sigma * f.h * cplx(f.sx / f.a2, sigma * f.yc[side]);
+    const cplx wc = kI * sigma * f.h * cplx(f.sx / f.a2, sigma * f.yc[side]);
     for (int j = 0; j <= f.jt; ++j) {
         double yd = 1.0;
         for (int d = 0; d <= j; ++d) {
             t.a[j][d] = f.fy[side][si][j][d] * yd;
-            t.ar[j][d] = t.a[j][d].real();
-            t.ai[j][d] = t.a[j][d].imag();
             yd *= f.yc[side];
         }
     }
     t.wk[0] = 1.0;
-    for (int k = 1; k <= kLiTerms; ++k) t.wk[k] = t.wk[k - 1] * t.wc / double(k);
+    for (int k = 1; k <= f.jt; ++k) t.wk[k] = t.wk[k - 1] * wc / double(k);
 }
 
 // lpoly: P's part -sum_{j>=1} F_j h^-j w^{j-1}/(j-1)!.
@@ -240,162 +232,8 @@ struct TailInX {
     }
 }
 
-// gpoly: G_N = sum_j F_j (hN)^-j for N < n1 (the explicit modes' terms that the expansion
-// zone takes off Li_j; the directly summed zone uses the shared sums of smith_tail.cpp), the weights below
-// kDropBelow of the largest left out (at large N only the first few j count), and trailing
-// powers of x likewise.
-[[gnu::always_inline]] inline void direct_sum_polynomials(const Flow& f, const TailInX& t,
-                                                          TailSums& G)
-{
-    const int J = f.jt;
-    const size_t count = size_t(f.n1);
-    G.c.clear();
-    G.c.reserve(count * size_t(J + 1));
-    G.at.assign(1, 0);  // G_0: empty (never used)
-    G.at.push_back(0);
-    double amax[kTailOrder + 1];  // max_d |a[j][d]| (|x| <= 1)
-    for (int j = 0; j <= J; ++j) {
-        amax[j] = 0.0;
-        for (int d = 0; d <= j; ++d)
-            amax[j] = std::max(amax[j], std::abs(t.ar[j][d]) + std::abs(t.ai[j][d]));
-    }
-    for (size_t N = 1; N < count; ++N) {
-        double gr[kTailOrder + 1] = {}, gi[kTailOrder + 1] = {};
-        const double r = 1.0 / (f.h * double(N));
-        double bmax = 0.0, rj = 1.0, bj[kTailOrder + 1];
-        for (int j = 0; j <= J; ++j) {
-            bj[j] = amax[j] * rj;
-            bmax = std::max(bmax, bj[j]);
-            rj *= r;
-        }
-        int jmax = J;
-        while (jmax > 0 && bj[jmax] < kDropBelow * bmax) --jmax;
-        rj = 1.0;
-        for (int j = 0; j <= jmax; ++j) {
-            for (int d = 0; d <= j; ++d) {
-                gr[d] += t.ar[j][d] * rj;
-                gi[d] += t.ai[j][d] * rj;
-            }
-            rj *= r;
-        }
-        double big = 0.0;
-        for (int d = 0; d <= J; ++d) big = std::max(big, std::abs(gr[d]) + std::abs(gi[d]));
-        int deg = J;
-        while (deg > 0 && std::abs(gr[deg]) + std::abs(gi[deg]) < kDropBelow * big) --deg;
-        for (int d = 0; d <= deg; ++d) G.c.push_back(cplx(gr[d], gi[d]));
-        G.at.push_back(G.c.size());
-    }
-}
-
-// The bounds that decide which terms C_d[k] wc^k/k! x^{d+k} of the expansion polynomial count:
-// Z is used for |x| < xz (|Im w| < pi and |q| >= 1/4); pmax[d] bounds max_j |p_jd| xz^d,
-// wb[k] max_j |zeta(j - k)| |wk[k]| xz^k, tmax the largest product.
-struct ExpansionBounds {
-    double pmax[kTailOrder + 1], wb[kLiTerms + 1], tmax;
-};
-
-[[gnu::always_inline]] inline ExpansionBounds expansion_bounds(const Flow& f, const TailInX& t,
-                                                               const double pr[][kTailOrder + 1],
-                                                               const double pim[][kTailOrder + 1])
-{
-    const int J = f.jt;
-    const KernelZeta& z = zeta();
-    ExpansionBounds b;
-    const double xz = std::min({1.0, pi / std::max(std::abs(t.wc.imag()), 1e-300),
-                                std::log(4.0) / std::max(std::abs(t.wc.real()), 1e-300)});
-    double xp = 1.0;
-    for (int d = 0; d <= J; ++d) {
-        b.pmax[d] = 0.0;
-        for (int j = d; j <= J; ++j)
-            b.pmax[d] = std::max(b.pmax[d], std::abs(pr[j][d]) + std::abs(pim[j][d]));
-        b.pmax[d] *= xp;  // times xz^d
-        xp *= xz;
-    }
-    double pbig = *std::max_element(b.pmax, b.pmax + J + 1);
-    b.tmax = 0.0;
-    xp = 1.0;
-    for (int k = 0; k <= kLiTerms; ++k) {
-        double zmax = 0.0;
-        for (int j = 0; j <= J; ++j) zmax = std::max(zmax, std::abs(z(j - k)));
-        b.wb[k] = zmax * std::abs(t.wk[k]) * xp;  // times xz^k
-        xp *= xz;
-        b.tmax = std::max(b.tmax, pbig * b.wb[k]);
-    }
-    return b;
-}
-
-// zeta(j - k), j <= kTailOrder, k <= kLiTerms, as rows in k (zeta(1) is 0 in the table).
-struct ZetaRows {
-    double z[kTailOrder + 1][kLiTerms + 1];
-    ZetaRows()
-    {
-        for (int j = 0; j <= kTailOrder; ++j)
-            for (int k = 0; k <= kLiTerms; ++k) z[j][k] = zeta()(j - k);
-    }
-};
-const ZetaRows& zeta_rows()
-{
-    static const ZetaRows t;
-    return t;
-}
-
-// zpoly: Li_j(e^w) = sum_{k != j-1} zeta(j-k) w^k/k! + w^{j-1}/(j-1)! (H_{j-1} - lgc - log|x|),
-// lgc = log(-w/|x|), weighted by F_j h^-j and summed over j; the pole -1/w of Li_0 and the
-// log|x| part are left out (kernel_regular adds them). Z_{d+k} = C_d[k] wc^k/k! with
-// C_d[k] = sum_j fy[j][d] yc^d h^-j zeta(j - k) (real zeta: a real correlation), plus the log
-// terms k = j - 1.
-[[gnu::always_inline]] inline void expansion_polynomial(const Flow& f, const TailInX& t,
-                                                        std::vector<cplx>& Z)
-{
-    const int J = f.jt;
-    const cplx lgc = std::log(-t.wc * t.sg);
-    double zr[kLiTerms + kTailOrder + 1] = {}, zi[kLiTerms + kTailOrder + 1] = {};
-    double pr[kTailOrder + 1][kTailOrder + 1], pim[kTailOrder + 1][kTailOrder + 1];
-    double hj = 1.0;
-    for (int j = 0; j <= J; ++j) {
-        for (int d = 0; d <= j; ++d) {
-            pr[j][d] = t.ar[j][d] * hj;
-            pim[j][d] = t.ai[j][d] * hj;
-        }
-        hj /= f.h;
-    }
-    const ExpansionBounds b = expansion_bounds(f, t, pr, pim);
-    // C_d[k] for every k at once (the k loop contiguous), each a sum over j ascending as the
-    // sum for one k alone; the terms at the negative even integers are exact zeros
-    const ZetaRows& zt = zeta_rows();
-    for (int d = 0; d <= J; ++d) {
-        double cr[kLiTerms + 1] = {}, ci[kLiTerms + 1] = {};
-        for (int j = d; j <= J; ++j) {
-            const double a = pr[j][d], c = pim[j][d];
-            const double* zj = zt.z[j];
-            for (int k = 0; k <= kLiTerms; ++k) {
-                cr[k] += a * zj[k];
-                ci[k] += c * zj[k];
-            }
-        }
-        for (int k = 0; k <= kLiTerms; ++k) {
-            if (b.pmax[d] * b.wb[k] < kDropBelow * b.tmax) continue;
-            const cplx term = cplx(cr[k], ci[k]) * t.wk[k];
-            zr[d + k] += term.real();
-            zi[d + k] += term.imag();
-        }
-    }
-    double harm = 0.0;
-    for (int j = 1; j <= J; ++j) {
-        if (j >= 2) harm += 1.0 / (j - 1);
-        const cplx bj = (cplx(harm) - lgc) * t.wk[j - 1];
-        for (int d = 0; d <= j; ++d) {
-            const cplx term = cplx(pr[j][d], pim[j][d]) * bj;
-            zr[d + j - 1] += term.real();
-            zi[d + j - 1] += term.imag();
-        }
-    }
-    Z.resize(size_t(kLiTerms + J + 1));
-    for (size_t n = 0; n < Z.size(); ++n) Z[n] = cplx(zr[n], zi[n]);
-}
-
-// Flow::wc, yc, lpoly, gpoly, zpoly from the tail weights fy. On side 0 (x > 0)
-// w = i sigma h t - h y, on side 1 (x < 0) |x| = -x, both linear in x.
+// Flow::yc and lpoly from the tail weights fy. On side 0 (x > 0) w = i sigma h t - h y, on
+// side 1 (x < 0) |x| = -x, both linear in x.
 MF_SIMD_CLONES void tail_polynomials(Flow& f)
 {
     TailInX t;
@@ -404,11 +242,7 @@ MF_SIMD_CLONES void tail_polynomials(Flow& f)
         f.yc[side] = sg * f.cx * f.bm / f.a2;
         for (int si = 0; si < 2; ++si) {
             tail_in_x(f, side, si, t);
-            f.wc[side][si] = t.wc;
             log_polynomial(f, t, f.lpoly[side][si]);
-            if (f.n1 > kDoubleTail) continue;
-            direct_sum_polynomials(f, t, f.gpoly[side][si]);
-            expansion_polynomial(f, t, f.zpoly[side][si]);
         }
     }
 }

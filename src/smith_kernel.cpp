@@ -26,122 +26,6 @@ constexpr double kPoleCheck = 1e-18;
 // Cut-off modes' phases go by products of one step, recomputed exactly every kPhaseRestart
 // modes (rounding stays at a few ulp).
 constexpr int kPhaseRestart = 16;
-// Terms of the Li_j expansion for small |w|: until (|w|/(2 pi))^K < e^-kExpansionLog = 8e-20,
-// the long-double rounding (plus two).
-constexpr double kExpansionLog = 44.0;
-
-// out[j] += w^{j-1}/(j-1)! log|x|, j >= 1: removes the log part of Li_j.
-void add_log_part(cplx w, double ax, int J, cplx out[])
-{
-    const double lx = std::log(ax);
-    cplx wp = 1.0;
-    for (int j = 1; j <= J; ++j) {
-        out[j] += wp * lx;
-        wp *= w / double(j);
-    }
-}
-
-// Li_j(e^w) - sum_{N<n1} q^N/N^j, j = 0..jt, from the expansion about w = 0 (K terms):
-// Li_j = sum_{k != j-1} zeta(j-k) w^k/k! + w^{j-1}/(j-1)! (H_{j-1} - lg), lg = log(-w) (or its
-// part without log|x|); the pole -1/w of Li_0 is left out when separate. In precision T.
-template <class T>
-void li_expansion(const Flow& f, cplx w, cplx lg, cplx q, int K, bool separate, cplx out[])
-{
-    const int J = f.jt;
-    const KernelZeta& z = zeta();
-    T wr[kLiTerms + 1], wi[kLiTerms + 1];  // w^k/k!
-    wr[0] = 1;
-    wi[0] = 0;
-    const T xr = w.real(), xi = w.imag();
-    for (int k = 1; k <= K; ++k) {
-        wr[k] = (wr[k - 1] * xr - wi[k - 1] * xi) / T(k);
-        wi[k] = (wr[k - 1] * xi + wi[k - 1] * xr) / T(k);
-    }
-    T accr[kTailOrder + 1], acci[kTailOrder + 1];
-    T harm = 0;
-    for (int j = 0; j <= J; ++j) {
-        T sr = 0, si = 0;
-        // smallest terms first; zeta vanishes at the negative even integers, and k = j - 1 is
-        // the log term below
-        for (int k = (K - j) % 2 == 1 ? K : K - 1; k > j; k -= 2) {
-            const T zk = T(z(j - k));
-            sr += zk * wr[k];
-            si += zk * wi[k];
-        }
-        for (int k = std::min(j, K); k >= 0; --k) {
-            if (k == j - 1) continue;
-            const T zk = T(z(j - k));
-            sr += zk * wr[k];
-            si += zk * wi[k];
-        }
-        if (j >= 1) {
-            if (j >= 2) harm += T(1) / T(j - 1);
-            const T hr = harm - T(lg.real()), hi = -T(lg.imag());
-            sr += wr[j - 1] * hr - wi[j - 1] * hi;
-            si += wr[j - 1] * hi + wi[j - 1] * hr;
-        }
-        accr[j] = sr;
-        acci[j] = si;
-    }
-    if (!separate) {  // -1/w
-        const T d = xr * xr + xi * xi;
-        accr[0] -= xr / d;
-        acci[0] += xi / d;
-    }
-    const T qr = q.real(), qi = q.imag();
-    T pr = qr, pim = qi;  // q^N
-    for (int N = 1; N < f.n1; ++N) {
-        T inv = 1;
-        const T r = T(1) / T(N);
-        for (int j = 0; j <= J; ++j) {
-            accr[j] -= pr * inv;
-            acci[j] -= pim * inv;
-            inv *= r;
-        }
-        const T t = pr * qr - pim * qi;
-        pim = pr * qi + pim * qr;
-        pr = t;
-    }
-    for (int j = 0; j <= J; ++j) out[j] = cplx(double(accr[j]), double(acci[j]));
-}
-
-// S_j = sum_{N>=n1} q^N/N^j, j = 0..jt, as Li_j(q) - sum_{N<n1} q^N/N^j (long double: the
-// partial sums nearly cancel Li_j when n1 is large), or directly when |q| < 1/4. The pole
-// -1/w of Li_0 is returned separately in *pole when it is the Cauchy kernel (0 otherwise).
-// keep_log: the log|x| part of the Li_j stays in (else it is removed, P log|x| going apart).
-void tail_sums(const Flow& f, cplx q, cplx wraw, double ax, cplx out[kTailOrder + 1], cplx* pole,
-               bool keep_log)
-{
-    const double aq = std::abs(q);
-    const int J = f.jt;
-    *pole = 0.0;
-    // Directly also where the sum from n1 is short (many explicit modes: q^n1 tiny): Li_j less
-    // its partial sums would leave the rounding of Li_j, amplified by the weights F_j h^-j.
-    const bool short_sum = f.n1 > kDoubleTail && std::pow(aq, f.n1 + kDirectMax) < 1e-18;
-    if (aq < kDirectQ || (std::abs(wraw.imag()) >= pi && aq < kShiftedDirectQ) || short_sum) {
-        direct_sums(q, f.n1, J, out);
-        if (!keep_log) add_log_part(wraw, ax, J, out);
-        return;
-    }
-    cplx w = wraw;
-    const double shift = std::round(w.imag() / (2.0 * pi));
-    w -= kI * (2.0 * pi * shift);
-    const bool separate = shift == 0.0;
-    const double aw = std::abs(w);
-    int K = kLiTerms;
-    if (aw < 0.5 * pi)
-        K = std::min(kLiTerms,
-                     int(std::ceil(-kExpansionLog / std::log(aw / (2.0 * pi) + 1e-300))) + 2);
-    K = std::max(K, J + 2);
-    const cplx lg = separate && !keep_log ? std::log(-w / ax) : std::log(-w);
-    if (f.n1 > kDoubleTail)
-        li_expansion<long double>(f, w, lg, q, K, separate, out);
-    else
-        li_expansion<double>(f, w, lg, q, K, separate, out);
-    if (separate) *pole = -1.0 / w;
-    if (!separate && !keep_log) add_log_part(wraw, ax, J, out);
-}
-
 // F_j(y) = sum_k a_k e_{j-k}(y), j = 0..jt, e_n the coefficients of exp(y eps(v)) in v
 // (polynomials in y, precomputed in make_flow).
 void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
@@ -227,39 +111,16 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
     return acc;
 }
 
-// The tail's sum over N >= n1 in direction si at x (without the factor e^{i psi}/s), its
-// pole part -1/w in *pole when separate (0 otherwise), lacc = the lpoly value; ts the
-// direction's phase-independent sample (tail_sample).
-[[gnu::always_inline]] inline cplx tail_direction(const Flow& f, double x, int side, int si,
-                                                  const TailSample& ts, double y, cplx lacc,
-                                                  cplx* pole, bool* log_kept)
+// The tail's sum over N >= n1 in direction si at x (without the factor e^{i psi}/s) from the
+// direction's sample ts (tail_sample): its pole part -1/w in *pole when separate (0
+// otherwise), *log_kept whether its log|x| part stayed in.
+[[gnu::always_inline]] inline cplx tail_direction(const Flow& f, int side, int si,
+                                                  const TailSample& ts, double y, cplx* pole,
+                                                  bool* log_kept)
 {
-    const cplx wraw = ts.w, q = ts.q;
-    cplx acc = 0.0;
-    *pole = 0.0;
-    if (ts.direct) {
-        // sum_{N >= n1} q^N G_N(x) = sum_j F_j h^-j S_j with the shared S_j, and the log|x|
-        // part of the Li_j (also where the expansion would need a 2 pi i shift, a slow path,
-        // while |q| < kShiftedDirectQ)
-        acc = weighted_tail(f, side, si, y, ts.s);
-        if (!*log_kept) acc -= lacc * std::log(std::abs(x));
-    } else if (f.n1 <= kDoubleTail && std::abs(wraw.imag()) < pi) {
-        // unshifted expansion about w = 0: Z(x) less the explicit modes' terms
-        acc = poly_at(f.zpoly[side][si], x);
-        const TailSums& G = f.gpoly[side][si];
-        cplx qn = q;
-        for (int N = 1; N < f.n1; ++N) {
-            acc -= times(qn, G(size_t(N), x));
-            qn = times(qn, q);
-        }
-        *pole = -1.0 / wraw;
-        *log_kept = false;
-    } else {
-        cplx S[kTailOrder + 1];
-        tail_sums(f, q, wraw, std::abs(x), S, pole, *log_kept);
-        acc = weighted_tail(f, side, si, y, S);
-    }
-    return acc;
+    *pole = ts.pole;
+    *log_kept = ts.log_kept;
+    return weighted_tail(f, side, si, y, ts.s);
 }
 
 }  // namespace
@@ -293,19 +154,17 @@ template <bool Keep>
     for (int si = 0; si < 2; ++si) {
         const double sigma = si == 0 ? 1.0 : -1.0;
         const cplx zeta_s(t, sigma * y);
-        const cplx lacc = poly_at(f.lpoly[side][si], x);
         cplx pole;
-        bool log_kept = Keep;
+        bool log_kept;
         TailSample own;
-        if (!ts) own = tail_sample(f, x, si);
-        const cplx acc =
-            tail_direction(f, x, side, si, ts ? ts[si] : own, y, lacc, &pole, &log_kept);
+        if (!ts) own = tail_sample(f, x, si, Keep);
+        const cplx acc = tail_direction(f, side, si, ts ? ts[si] : own, y, &pole, &log_kept);
         // e^{i psi}, psi = phi x + u* zeta_s, as the square of e^{i psi/2}
         const cplx psi = f.phi * x + f.ustar * zeta_s;
         const cplx ehalf = std::exp(0.5 * kI * psi);
         const cplx epsi = times(ehalf, ehalf);
         sum += times(epsi, acc) / f.s;
-        if (!log_kept) logc += times(epsi, lacc) / f.s;
+        if (!log_kept) logc += times(epsi, poly_at(f.lpoly[side][si], x)) / f.s;
         if (pole != 0.0) {
             // (1/s) e^{i psi} F0 (-1/w) = p/x e^{i psi}, p = -(1/s) F0 x/w (constant)
             const cplx p = f.ta[side][si][0] * pole * x / f.s;
@@ -399,7 +258,7 @@ KernelFit fit_kernel(const Flow& f)
     KernelFit k;
     bool truncated = false;
     k.logc = split_log_coefficient(f, &truncated);
-    const std::shared_ptr<SharedTail> tail = shared_tail(f);
+    const std::shared_ptr<SharedTail> tail = shared_tail(f, truncated);
     for (int side = 0; side < 2; ++side) {
         const double lo = side == 0 ? 0.0 : -1.0;
         k.reg[side] = adaptive_fit_indexed(

@@ -50,15 +50,6 @@ constexpr double kDirectStop = 1e-36;
 using KernelZeta = ZetaTable<-kLiTerms, kTailOrder + 1>;
 const KernelZeta& zeta();
 
-// The polynomials G_N, N < count(), in one array: G_N's coefficients are c[at[N] .. at[N + 1])
-// (one allocation per side and direction instead of one per N).
-struct TailSums {
-    std::vector<cplx> c;
-    std::vector<size_t> at;
-    size_t count() const { return at.empty() ? 0 : at.size() - 1; }
-    cplx operator()(size_t N, double x) const { return poly_at(&c[at[N]], at[N + 1] - at[N], x); }
-};
-
 // One explicit mode: roots and the two-sided amplitude.
 struct Mode {
     double u = 0.0, kap = 0.0;
@@ -86,15 +77,11 @@ struct Flow {
     cplx fy[2][2][kTailOrder + 1][kTailOrder + 1];
     std::vector<int> border;  // indices into modes
     bool near_resonance = false;
-    // The tail as polynomials in x on each side (tail_polynomials): w = wc x, y = yc x,
-    // lpoly: P's part -sum_{j>=1} F_j h^-j w^{j-1}/(j-1)!; gpoly[N]: G_N = sum_j F_j (hN)^-j
-    // (degree jt, N < n1: the explicit modes' terms taken off Li_j); zpoly: sum_j F_j h^-j times Li_j(e^w) without its log|x|
-    // and pole parts (the expansion about w = 0, kLiTerms terms). The last two only for
-    // n1 <= kDoubleTail.
-    cplx wc[2][2];
+    // P's part of the tail on each side as a polynomial in x (tail_polynomials): y = yc x,
+    // lpoly = -sum_{j>=1} F_j h^-j w^{j-1}/(j-1)! (w linear in x). The rest of the tail is
+    // read from the phase-independent samples (tail_sample) weighted by F_j.
     double yc[2] = {0.0, 0.0};
-    std::vector<cplx> lpoly[2][2], zpoly[2][2];
-    TailSums gpoly[2][2];
+    std::vector<cplx> lpoly[2][2];
 };
 
 // "beta = ... rad (... deg)" for the messages.
@@ -115,27 +102,28 @@ void roots(const Flow& f, cplx kap, cplx gam, cplx& kp, cplx& km);
 void fk(const Flow& f, cplx kap, cplx k, double x, cplx& val, cplx& der);
 
 // One direction (sigma) of the tail at a point x, as far as it does not depend on the phase:
-// w = i sigma h (t + i sigma y), q = e^w, whether the tail is summed directly there (|q| < 1/4,
-// or |q| < 0.35 where the expansion would need a 2 pi i shift; n1 <= kDoubleTail), and then
-// its sums s[j] = sum_{N >= n1} q^N / N^j, j = 0..jt (without the log|x| part). t, y and so q
-// depend on the geometry (s, xi, M) alone, the sums also on n1 and jt: not on beta or lam.
+// w = i sigma h (t + i sigma y), q = e^w and the sums s[j] = sum_{N >= n1} q^N / N^j,
+// j = 0..jt (tail_sums: directly, or from the expansion of Li_j about w = 0 less the explicit
+// modes' terms), with the pole -1/w of Li_0 apart (pole; 0 where not separate) and the log|x|
+// part of the Li_j left in when log_kept. t, y and so q depend on the geometry (s, xi, M)
+// alone, the sums also on n1 and jt: not on beta or lam. keep_direct_log: as kernel_regular's.
 struct TailSample {
-    cplx w, q;
-    bool direct = false;
+    cplx w, q, pole;
+    bool log_kept = false;
     cplx s[kTailOrder + 1];
 };
-TailSample tail_sample(const Flow& f, double x, int si);
+TailSample tail_sample(const Flow& f, double x, int si, bool keep_direct_log);
 // S_j = sum_{N >= n1} q^N/N^j, j = 0..J, summed from q^n1 until |q^N| < 1e-18 (at most
 // kDirectMax terms).
 constexpr int kDirectMax = 200;
 void direct_sums(cplx q, int n1, int J, cplx out[]);
 // The tail samples of the kernel fits' points, shared by the phases of one cascade: the key is
-// (s, xi, M, n1, jt). shared_tail gives null when n1 > kDoubleTail or when the cache is full;
-// the kernel then computes the same samples itself (the same bits: whether a table exists never
+// (s, xi, M, n1, jt, keep_direct_log). shared_tail gives null when the cache is full; the
+// kernel then computes the same samples itself (the same bits: whether a table exists never
 // changes a result). shared_samples gives the two directions at point k of fit level l on side
 // (0: [0, 1], 1: [-1, 0]), building that level on first use.
 class SharedTail;
-std::shared_ptr<SharedTail> shared_tail(const Flow& f);
+std::shared_ptr<SharedTail> shared_tail(const Flow& f, bool keep_direct_log);
 const TailSample* shared_samples(SharedTail& t, const Flow& f, int l, int side, int k);
 
 // P(x), the coefficient of log|x| in Kr(x), x != 0.

@@ -12,6 +12,126 @@
 namespace mistflut {
 namespace smith_detail {
 
+namespace {
+
+// Terms of the Li_j expansion for small |w|: until (|w|/(2 pi))^K < e^-kExpansionLog = 8e-20,
+// the long-double rounding (plus two).
+constexpr double kExpansionLog = 44.0;
+
+// out[j] += w^{j-1}/(j-1)! log|x|, j >= 1: removes the log part of Li_j.
+void add_log_part(cplx w, double ax, int J, cplx out[])
+{
+    const double lx = std::log(ax);
+    cplx wp = 1.0;
+    for (int j = 1; j <= J; ++j) {
+        out[j] += wp * lx;
+        wp *= w / double(j);
+    }
+}
+
+// Li_j(e^w) - sum_{N<n1} q^N/N^j, j = 0..jt, from the expansion about w = 0 (K terms):
+// Li_j = sum_{k != j-1} zeta(j-k) w^k/k! + w^{j-1}/(j-1)! (H_{j-1} - lg), lg = log(-w) (or its
+// part without log|x|); the pole -1/w of Li_0 is left out when separate. In precision T.
+template <class T>
+void li_expansion(const Flow& f, cplx w, cplx lg, cplx q, int K, bool separate, cplx out[])
+{
+    const int J = f.jt;
+    const KernelZeta& z = zeta();
+    T wr[kLiTerms + 1], wi[kLiTerms + 1];  // w^k/k!
+    wr[0] = 1;
+    wi[0] = 0;
+    const T xr = w.real(), xi = w.imag();
+    for (int k = 1; k <= K; ++k) {
+        wr[k] = (wr[k - 1] * xr - wi[k - 1] * xi) / T(k);
+        wi[k] = (wr[k - 1] * xi + wi[k - 1] * xr) / T(k);
+    }
+    T accr[kTailOrder + 1], acci[kTailOrder + 1];
+    T harm = 0;
+    for (int j = 0; j <= J; ++j) {
+        T sr = 0, si = 0;
+        // smallest terms first; zeta vanishes at the negative even integers, and k = j - 1 is
+        // the log term below
+        for (int k = (K - j) % 2 == 1 ? K : K - 1; k > j; k -= 2) {
+            const T zk = T(z(j - k));
+            sr += zk * wr[k];
+            si += zk * wi[k];
+        }
+        for (int k = std::min(j, K); k >= 0; --k) {
+            if (k == j - 1) continue;
+            const T zk = T(z(j - k));
+            sr += zk * wr[k];
+            si += zk * wi[k];
+        }
+        if (j >= 1) {
+            if (j >= 2) harm += T(1) / T(j - 1);
+            const T hr = harm - T(lg.real()), hi = -T(lg.imag());
+            sr += wr[j - 1] * hr - wi[j - 1] * hi;
+            si += wr[j - 1] * hi + wi[j - 1] * hr;
+        }
+        accr[j] = sr;
+        acci[j] = si;
+    }
+    if (!separate) {  // -1/w
+        const T d = xr * xr + xi * xi;
+        accr[0] -= xr / d;
+        acci[0] += xi / d;
+    }
+    const T qr = q.real(), qi = q.imag();
+    T pr = qr, pim = qi;  // q^N
+    for (int N = 1; N < f.n1; ++N) {
+        T inv = 1;
+        const T r = T(1) / T(N);
+        for (int j = 0; j <= J; ++j) {
+            accr[j] -= pr * inv;
+            acci[j] -= pim * inv;
+            inv *= r;
+        }
+        const T t = pr * qr - pim * qi;
+        pim = pr * qi + pim * qr;
+        pr = t;
+    }
+    for (int j = 0; j <= J; ++j) out[j] = cplx(double(accr[j]), double(acci[j]));
+}
+
+// S_j = sum_{N>=n1} q^N/N^j, j = 0..jt, as Li_j(q) - sum_{N<n1} q^N/N^j (long double: the
+// partial sums nearly cancel Li_j when n1 is large), or directly when |q| < 1/4. The pole
+// -1/w of Li_0 is returned separately in *pole when it is the Cauchy kernel (0 otherwise).
+// keep_log: the log|x| part of the Li_j stays in (else it is removed, P log|x| going apart).
+void tail_sums(const Flow& f, cplx q, cplx wraw, double ax, cplx out[kTailOrder + 1], cplx* pole,
+               bool keep_log)
+{
+    const double aq = std::abs(q);
+    const int J = f.jt;
+    *pole = 0.0;
+    // Directly also where the sum from n1 is short (many explicit modes: q^n1 tiny): Li_j less
+    // its partial sums would leave the rounding of Li_j, amplified by the weights F_j h^-j.
+    const bool short_sum = f.n1 > kDoubleTail && std::pow(aq, f.n1 + kDirectMax) < 1e-18;
+    if (aq < kDirectQ || (std::abs(wraw.imag()) >= pi && aq < kShiftedDirectQ) || short_sum) {
+        direct_sums(q, f.n1, J, out);
+        if (!keep_log) add_log_part(wraw, ax, J, out);
+        return;
+    }
+    cplx w = wraw;
+    const double shift = std::round(w.imag() / (2.0 * pi));
+    w -= kI * (2.0 * pi * shift);
+    const bool separate = shift == 0.0;
+    const double aw = std::abs(w);
+    int K = kLiTerms;
+    if (aw < 0.5 * pi)
+        K = std::min(kLiTerms,
+                     int(std::ceil(-kExpansionLog / std::log(aw / (2.0 * pi) + 1e-300))) + 2);
+    K = std::max(K, J + 2);
+    const cplx lg = separate && !keep_log ? std::log(-w / ax) : std::log(-w);
+    if (f.n1 > kDoubleTail)
+        li_expansion<long double>(f, w, lg, q, K, separate, out);
+    else
+        li_expansion<double>(f, w, lg, q, K, separate, out);
+    if (separate) *pole = -1.0 / w;
+    if (!separate && !keep_log) add_log_part(wraw, ax, J, out);
+}
+
+}  // namespace
+
 void direct_sums(cplx q, int n1, int J, cplx out[])
 {
     for (int j = 0; j <= J; ++j) out[j] = 0.0;
@@ -28,7 +148,7 @@ void direct_sums(cplx q, int n1, int J, cplx out[])
     }
 }
 
-TailSample tail_sample(const Flow& f, double x, int si)
+TailSample tail_sample(const Flow& f, double x, int si, bool keep_direct_log)
 {
     const double sigma = si == 0 ? 1.0 : -1.0;
     const double t = f.sx * x / f.a2, y = f.cx * f.bm * std::abs(x) / f.a2;
@@ -36,9 +156,12 @@ TailSample tail_sample(const Flow& f, double x, int si)
     ts.w = kI * sigma * f.h * cplx(t, sigma * y);
     const double aq = std::exp(ts.w.real());
     ts.q = std::polar(aq, ts.w.imag());
-    const bool shifted = std::abs(ts.w.imag()) >= pi;
-    ts.direct = f.n1 <= kDoubleTail && (aq < kDirectQ || (shifted && aq < kShiftedDirectQ));
-    if (ts.direct) direct_sums(ts.q, f.n1, f.jt, ts.s);
+    // the unshifted expansion near x = 0 always has its log|x| part taken out (P log|x| is
+    // small there); elsewhere it stays in with a truncated P (no large P log|x| subtracted
+    // only to be added back, docs/theory.md §4.7)
+    const bool expansion = f.n1 <= kDoubleTail && std::abs(ts.w.imag()) < pi && aq >= kDirectQ;
+    ts.log_kept = keep_direct_log && !expansion;
+    tail_sums(f, ts.q, ts.w, std::abs(x), ts.s, &ts.pole, ts.log_kept);
     return ts;
 }
 
@@ -46,6 +169,8 @@ TailSample tail_sample(const Flow& f, double x, int si)
 // points a level shares with the one before (k % 3 == 1) are never asked for and left empty.
 class SharedTail {
 public:
+    explicit SharedTail(bool keep) : keep_direct_log(keep) {}
+    const bool keep_direct_log;
     std::once_flag built[kFitLevels];
     std::vector<TailSample> at[kFitLevels];
 };
@@ -67,25 +192,24 @@ void build_level(SharedTail& t, const Flow& f, int l)
             if (l > 0 && k % 3 == 1) continue;
             const double x = fit_point(lo, lo + 1.0, l, k);
             for (int si = 0; si < 2; ++si)
-                a[(size_t(side) * n + k) * 2 + si] = tail_sample(f, x, si);
+                a[(size_t(side) * n + k) * 2 + si] = tail_sample(f, x, si, t.keep_direct_log);
         }
     }
 }
 
 }  // namespace
 
-std::shared_ptr<SharedTail> shared_tail(const Flow& f)
+std::shared_ptr<SharedTail> shared_tail(const Flow& f, bool keep_direct_log)
 {
-    if (f.n1 > kDoubleTail) return nullptr;
-    using Key = std::array<double, 6>;
+    using Key = std::array<double, 7>;
     static std::mutex mutex;
     static std::map<Key, std::shared_ptr<SharedTail>> cache;
-    const Key key = {f.s, f.sx, f.cx, f.M, double(f.n1), double(f.jt)};
+    const Key key = {f.s, f.sx, f.cx, f.M, double(f.n1), double(f.jt), double(keep_direct_log)};
     std::lock_guard<std::mutex> lock(mutex);
     const auto it = cache.find(key);
     if (it != cache.end()) return it->second;
     if (cache.size() >= kSharedTails) return nullptr;
-    return cache.emplace(key, std::make_shared<SharedTail>()).first->second;
+    return cache.emplace(key, std::make_shared<SharedTail>(keep_direct_log)).first->second;
 }
 
 const TailSample* shared_samples(SharedTail& t, const Flow& f, int l, int side, int k)
