@@ -195,6 +195,13 @@ MF_SIMD_CLONES void tail_coefficients(Flow& f, int si)
                 for (int k = 0; k <= j - d; ++k) acc += times(f.ta[side][si][k], E[j - k][d]);
                 f.fy[side][si][j][d] = acc;
             }
+    for (int side = 0; side < 2; ++side)
+        for (int d = 0; d <= kTailOrder; ++d)
+            for (int j = 0; j < kWeightLanes; ++j) {
+                const bool term = j <= f.jt && d <= j;
+                f.fyr[side][si][d][j] = term ? f.fy[side][si][j][d].real() : 0.0;
+                f.fyi[side][si][d][j] = term ? f.fy[side][si][j][d].imag() : 0.0;
+            }
 }
 
 // One side and sigma of the tail as polynomials in x: a[j][d] = fy[j][d] yc^d (the

@@ -26,18 +26,6 @@ constexpr double kPoleCheck = 1e-18;
 // Cut-off modes' phases go by products of one step, recomputed exactly every kPhaseRestart
 // modes (rounding stays at a few ulp).
 constexpr int kPhaseRestart = 16;
-// F_j(y) = sum_k a_k e_{j-k}(y), j = 0..jt, e_n the coefficients of exp(y eps(v)) in v
-// (polynomials in y, precomputed in make_flow).
-void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
-{
-    for (int j = 0; j <= f.jt; ++j) {
-        const cplx* c = f.fy[side][si][j];
-        cplx acc = c[j];
-        for (int d = j - 1; d >= 0; --d) acc = acc * y + c[d];
-        F[j] = acc;
-    }
-}
-
 // Cut-off modes (gam real) have Re aX = kap sx/a2 + M^2 cx^2 lam/a2 on both sides, linear in
 // n (kap = kc + u* + h n): their phases e^{i Re aX x} by products outward from n = 0, exact
 // every kPhaseRestart-th, only the decay e^{-Im aX x} by exp. phase[n1 - 1 + n], |n| < n1.
@@ -96,16 +84,25 @@ void tail_weights(const Flow& f, int side, int si, double y, cplx F[])
     return sum;
 }
 
-// sum_j F_j(y) h^-j S_j, the tail of direction si weighted by the phase's own F_j.
+// sum_j F_j(y) h^-j S_j, the tail of direction si weighted by the phase's own F_j(y) =
+// sum_k a_k e_{j-k}(y) (e_n the coefficients of exp(y eps(v)) in v): the jt + 1 Horner chains
+// in y side by side, one lane each (Flow::fyr/fyi, zero above each chain's degree, so that a
+// lane's value is exactly its own chain's), which the AVX2 clone runs four at a time.
 [[gnu::always_inline]] inline cplx weighted_tail(const Flow& f, int side, int si, double y,
                                                  const cplx S[])
 {
-    cplx F[kTailOrder + 1];
-    tail_weights(f, side, si, y, F);
+    double fr[kWeightLanes] = {}, fi[kWeightLanes] = {};
+    const double(&cr)[kTailOrder + 1][kWeightLanes] = f.fyr[side][si];
+    const double(&ci)[kTailOrder + 1][kWeightLanes] = f.fyi[side][si];
+    for (int d = f.jt; d >= 0; --d)
+        for (int j = 0; j < kWeightLanes; ++j) {
+            fr[j] = fr[j] * y + cr[d][j];
+            fi[j] = fi[j] * y + ci[d][j];
+        }
     cplx acc = 0.0;
     double hj = 1.0;
     for (int j = 0; j <= f.jt; ++j) {
-        acc += times(F[j], hj * S[j]);
+        acc += times(cplx(fr[j], fi[j]), hj * S[j]);
         hj /= f.h;
     }
     return acc;

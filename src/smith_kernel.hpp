@@ -31,6 +31,9 @@ constexpr double kTailRatio = 5.0;
 // Explicit modes with |gam| below kBorderGam min(1, h) are bordered (their near-divergent
 // rank-one part becomes an extra unknown): 1/gam would amplify rounding otherwise.
 constexpr double kBorderGam = 0.1;
+// Lanes of the tail weights' Horner chains (weighted_tail): kTailOrder + 1 = 17 rounded up
+// to a multiple of four (AVX2's width in doubles).
+constexpr int kWeightLanes = 20;
 // Within kLimitBeta rad of Eq. (4) the value is the limit (the double-root formulas): the
 // secant through the square-root branch point loses half the digits closer than that.
 constexpr double kLimitBeta = 1e-6;
@@ -73,8 +76,11 @@ struct Flow {
     // tail: [side][sigma] Taylor coefficients in v of A and of eps = |u| - gam
     cplx ta[2][2][kTailOrder + 1];
     cplx te[2][kTailOrder + 1];
-    // F_j(y) = sum_d fy[side][sigma][j][d] y^d, the weight of Li_j in the tail (tail_weights)
+    // F_j(y) = sum_d fy[side][sigma][j][d] y^d, the weight of Li_j in the tail; fyr/fyi the
+    // same transposed, [side][sigma][d][j], real and imaginary parts, zero for j < d and
+    // j > jt (the lanes of weighted_tail)
     cplx fy[2][2][kTailOrder + 1][kTailOrder + 1];
+    double fyr[2][2][kTailOrder + 1][kWeightLanes], fyi[2][2][kTailOrder + 1][kWeightLanes];
     std::vector<int> border;  // indices into modes
     bool near_resonance = false;
     // P's part of the tail on each side as a polynomial in x (tail_polynomials): y = yc x,
