@@ -47,6 +47,15 @@ MF_SIMD_CLONES void kernel_rows_tabulated(const KernelFit& kf, const LevelTable&
                                        &t.qreg[0][size_t(i) * t.capR * N],
                                        &t.qreg[1][size_t(i) * t.capR * N]};
         cplx* row = a + size_t(i) * lda;
+        // the converged sequence's first levels: the whole row in registers (the fit
+        // coefficients read once per row); the same sums per column as in blocks
+        switch (N) {
+            case 12: tabulated_columns<12>(coef, base, N, 0, row); continue;
+            case 16: tabulated_columns<16>(coef, base, N, 0, row); continue;
+            case 20: tabulated_columns<20>(coef, base, N, 0, row); continue;
+            case 24: tabulated_columns<24>(coef, base, N, 0, row); continue;
+            default: break;
+        }
         int j0 = 0;
         for (; j0 + 8 <= N; j0 += 8) tabulated_columns<8>(coef, base, N, j0, row);
         for (; j0 + 4 <= N; j0 += 4) tabulated_columns<4>(coef, base, N, j0, row);
