@@ -132,9 +132,9 @@ cplx log_coefficient(const Flow& f, double x)
     for (int si = 0; si < 2; ++si) {
         const double sigma = si == 0 ? 1.0 : -1.0;
         const cplx zeta_s(t, sigma * y);
-        sum += std::exp(kI * (f.ustar * zeta_s)) * poly_at(f.lpoly[side][si], x);
+        sum += exp_polar(kI * (f.ustar * zeta_s)) * poly_at(f.lpoly[side][si], x);
     }
-    return std::exp(kI * (f.phi * x)) * sum / f.s;
+    return exp_polar(kI * (f.phi * x)) * sum / f.s;
 }
 
 // kernel_regular for a fixed keep_direct_log (the common case compiles without the flag).
@@ -158,7 +158,7 @@ template <bool Keep>
         const cplx acc = tail_direction(f, side, si, ts ? ts[si] : own, y, &pole, &log_kept);
         // e^{i psi}, psi = phi x + u* zeta_s, as the square of e^{i psi/2}
         const cplx psi = f.phi * x + f.ustar * zeta_s;
-        const cplx ehalf = std::exp(0.5 * kI * psi);
+        const cplx ehalf = exp_polar(0.5 * kI * psi);
         const cplx epsi = times(ehalf, ehalf);
         sum += times(epsi, acc) / f.s;
         if (!log_kept) logc += times(epsi, poly_at(f.lpoly[side][si], x)) / f.s;
@@ -176,7 +176,7 @@ template <bool Keep>
     } else {
         sum -= f.c0 / x;
     }
-    if (x > 0.0) sum += f.rv * std::exp(-kI * (f.lam * x));
+    if (x > 0.0) sum += f.rv * exp_polar(-kI * (f.lam * x));
     *logc_out = logc;
     return sum;
 }
