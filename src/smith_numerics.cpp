@@ -103,20 +103,38 @@ void chebyshev_transform(const cplx* v, int n, const std::vector<double>& tab, c
 FitLevel::FitLevel(int n_) : n(n_), tab(quarter_cosines(n_)), mat(size_t(n_) * n_)
 {
     for (int m = 0; m < n; ++m)
-        for (int k = 0; k < n; ++k) mat[size_t(m) * n + k] = tab[size_t(m) * (2 * k + 1) % (4 * n)];
+        for (int k = 0; k < n; ++k) mat[size_t(k) * n + m] = tab[size_t(m) * (2 * k + 1) % (4 * n)];
 }
+
+namespace {
+
+// Coefficients m0 .. m0 + W - 1: W sums over k ascending side by side (one lane each, the
+// same order as one at a time), which the AVX2 clone runs four at a time.
+template <int W>
+[[gnu::always_inline]] inline void transform_block(const FitLevel& L, const cplx* v, int m0,
+                                                   cplx* c)
+{
+    double ar[W] = {}, ai[W] = {};
+    for (int k = 0; k < L.n; ++k) {
+        const double vr = v[k].real(), vi = v[k].imag();
+        const double* row = &L.mat[size_t(k) * L.n + m0];
+        for (int w = 0; w < W; ++w) {
+            ar[w] += vr * row[w];
+            ai[w] += vi * row[w];
+        }
+    }
+    for (int w = 0; w < W; ++w)
+        c[m0 + w] = cplx(ar[w], ai[w]) * (m0 + w == 0 ? 1.0 / L.n : 2.0 / L.n);
+}
+
+}  // namespace
 
 MF_SIMD_CLONES void FitLevel::transform(const cplx* v, cplx* c) const
 {
-    for (int m = 0; m < n; ++m) {
-        const double* row = &mat[size_t(m) * n];
-        double ar = 0.0, ai = 0.0;
-        for (int k = 0; k < n; ++k) {
-            ar += v[k].real() * row[k];
-            ai += v[k].imag() * row[k];
-        }
-        c[m] = cplx(ar, ai) * (m == 0 ? 1.0 / n : 2.0 / n);
-    }
+    int m = 0;
+    for (; m + 8 <= n; m += 8) transform_block<8>(*this, v, m, c);
+    for (; m + 4 <= n; m += 4) transform_block<4>(*this, v, m, c);
+    for (; m < n; ++m) transform_block<1>(*this, v, m, c);
 }
 
 const FitLevel& fit_level(int l)

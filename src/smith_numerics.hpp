@@ -111,7 +111,7 @@ void chebyshev_transform(const cplx* v, int n, const std::vector<double>& tab, c
 
 // The adaptive fit's sizes n = 27 * 3^l, l < kFitLevels (27 to 729; 729 resolves a kernel
 // whose nearest singularity is 0.02 chord off the blade, the closest neighbour the deck allows): quarter_cosines(n) and the transform
-// as a matrix, mat[m * n + k] = tab[m (2k + 1) mod 4n] (the same numbers and order of summation
+// as a matrix, mat[k * n + m] = tab[m (2k + 1) mod 4n] (the same numbers and order of summation
 // as chebyshev_transform). Built once per process, immutable.
 constexpr int kFitLevels = 4;
 struct FitLevel {
