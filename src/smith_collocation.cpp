@@ -75,19 +75,6 @@ void fill_log_moments(const std::vector<double>& ct, int i, int count, double* o
     }
 }
 
-namespace {
-
-// The log moments against the Glauert basis: int_0^pi cos(m th) b_j(th)/2 log|X - X0| dth,
-// from lam (m >= 0; b_0/2 = (1 + cos th)/2, b_j/2 = (cos (j-1)th - cos (j+1)th)/4).
-inline double log_weight(const double* lam, int m, int j)
-{
-    auto L = [&](int q) { return lam[q < 0 ? -q : q]; };
-    return j == 0 ? 0.5 * L(m) + 0.25 * (L(m + 1) + L(m - 1))
-                  : 0.125 * (L(m + j - 1) + L(m - j + 1) - L(m + j + 1) - L(m - j - 1));
-}
-
-}  // namespace
-
 LogTransform log_transform(const KernelFit& kf)
 {
     LogTransform t;
@@ -98,19 +85,6 @@ LogTransform log_transform(const KernelFit& kf)
     return t;
 }
 
-void basis_values(double c, double s, int N, double* b)
-{
-    b[0] = 1.0 + c;
-    double sm = 0.0, sj = s;  // sin((j-1) th), sin(j th)
-    for (int j = 1; j < N; ++j) {
-        b[j] = sj * s;
-        const double sn = 2.0 * c * sj - sm;
-        sm = sj;
-        sj = sn;
-    }
-}
-
-namespace {
 
 // Gauss-Legendre points for R on a side of length len (in th) with nr coefficients, N terms:
 // in proportion to the side's length. The integrand R(x(th)) b_j(th) has about nr/2 + N/2
@@ -126,51 +100,7 @@ int regular_points(int nr, int N, double len)
         std::max(kMinRegular, int(std::ceil((0.5 * nr + 0.5 * N + kRegularExtra) * len / pi))));
 }
 
-// The kernel's part of the collocation rows, integrated directly: the Cauchy principal
-// values, P log|x| through the cosine transform and the exact moments, R by Gauss-Legendre on
-// each side of th_i. Row i starts at a[i * lda].
-void kernel_rows_direct(const KernelFit& kf, const LogTransform& lt, int N, cplx* a, int lda)
-{
-    const int M = lt.M;
-    const int nr = int(std::max(kf.reg[0].c.size(), kf.reg[1].c.size()));
-    const int period = 2 * N + 1;  // th_i = 2 pi i/period
-    const std::vector<double> ct = collocation_cosines(N);
-    const int maxpts = std::max(M, kMaxGauss);
-    std::vector<double> xs(maxpts), bas(size_t(N) * kMaxGauss), lam(M + N + 2);
-    std::vector<cplx> pv(maxpts), g(M);
-    for (int i = 0; i < N; ++i) {
-        const int ii = i + 1;
-        const double th0 = 2.0 * ii * pi / period;
-        const double c0 = ct[ii];
-        const double X = 0.5 * (1.0 - c0);
-        cplx* row = a + size_t(i) * lda;
-        // log part: cosine coefficients g_m of P((cos th - cos th0)/2), then the exact moments
-        for (int l = 0; l < M; ++l) xs[l] = 0.5 * (lt.nodes[l] - c0);
-        kf.logc.eval(xs.data(), M, pv.data());
-        chebyshev_transform(pv.data(), M, lt.tab, g.data());
-        fill_log_moments(ct, ii, M + N + 2, lam.data());
-        for (int m = 0; m < M; ++m)
-            for (int j = 0; j < N; ++j) row[j] += g[m] * log_weight(lam.data(), m, j);
-        // regular part: Gauss-Legendre on each side of th0
-        for (int sd = 0; sd < 2; ++sd) {
-            const double len = sd == 0 ? th0 : pi - th0;
-            const GaussRule& gq = gauss_cached(regular_points(nr, N, len));
-            const int np = int(gq.x.size());
-            for (int k = 0; k < np; ++k) {
-                const double th = sd == 0 ? th0 * gq.x[k] : th0 + len * gq.x[k];
-                const double c = std::cos(th), s = std::sin(th);
-                xs[k] = X - 0.5 * (1.0 - c);
-                basis_values(c, s, N, &bas[size_t(k) * N]);
-            }
-            kf.reg[sd].eval(xs.data(), np, pv.data());
-            for (int k = 0; k < np; ++k) {
-                const cplx kr = pv[k] * (0.5 * gq.w[k] * len);
-                const double* bk = &bas[size_t(k) * N];
-                for (int j = 0; j < N; ++j) row[j] += kr * bk[j];
-            }
-        }
-    }
-}
+namespace {
 
 LevelTable build_level_table(int N, int capP, int capR)
 {

@@ -31,12 +31,34 @@ void fill_log_moments(const std::vector<double>& ct, int i, int count, double* o
 
 // Glauert basis times sin(th)/2 at one th (c = cos th, s = sin th): b_0 = 1 + c,
 // b_j = sin(j th) sin th (j < N), sin(j th) by the Chebyshev recurrence.
-void basis_values(double c, double s, int N, double* b);
+inline void basis_values(double c, double s, int N, double* b)
+{
+    b[0] = 1.0 + c;
+    double sm = 0.0, sj = s;  // sin((j-1) th), sin(j th)
+    for (int j = 1; j < N; ++j) {
+        b[j] = sj * s;
+        const double sn = 2.0 * c * sj - sm;
+        sm = sj;
+        sj = sn;
+    }
+}
 
 // Complex LU with partial pivoting of the n x n row-major a, solving the nrhs right-hand
 // sides b[i * nrhs + r] in place. Throws NumericalFailure (naming beta) on a zero or
 // non-finite pivot.
 void lu_solve(std::vector<cplx>& a, int n, std::vector<cplx>& b, int nrhs, double beta);
+
+// The log moments against the Glauert basis: int_0^pi cos(m th) b_j(th)/2 log|X - X0| dth,
+// from lam (m >= 0; b_0/2 = (1 + cos th)/2, b_j/2 = (cos (j-1)th - cos (j+1)th)/4).
+inline double log_weight(const double* lam, int m, int j)
+{
+    auto L = [&](int q) { return lam[q < 0 ? -q : q]; };
+    return j == 0 ? 0.5 * L(m) + 0.25 * (L(m + 1) + L(m - 1))
+                  : 0.125 * (L(m + j - 1) + L(m - j + 1) - L(m + j + 1) - L(m - j - 1));
+}
+
+// Gauss-Legendre points for R on a side of length len (in th), nr fit coefficients, N terms.
+int regular_points(int nr, int N, double len);
 
 // Per-call tables of the log part: the M-point cosine transform of P((cos th - cos th_i)/2).
 struct LogTransform {
@@ -62,6 +84,8 @@ struct LevelTable {
 // The kernel's part of every row, a (leading dimension lda), from the table: the sums over
 // the fit coefficients of P, R_+ and R_- (smith_rows.cpp, an AVX2 clone of its own).
 void kernel_rows_tabulated(const KernelFit& kf, const LevelTable& t, cplx* a, int lda);
+// The same rows integrated directly, for N beyond the tables (smith_rows.cpp, an AVX2 clone).
+void kernel_rows_direct(const KernelFit& kf, const LogTransform& lt, int N, cplx* a, int lda);
 
 // Solves the collocation system with N terms for the upwashes v0[r] + v1[r] X, r < nrhs.
 // Returns the series coefficients, N per rhs (rhs r at [r * N]).

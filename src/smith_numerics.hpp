@@ -126,36 +126,32 @@ const FitLevel& fit_level(int l);
 struct ChebSeries {
     double lo = -1.0, hi = 1.0;
     std::vector<cplx> c;
-    // The same Clenshaw recurrence at n points, B at a time (independent chains in registers).
+    // The same Clenshaw recurrence at n points, four at a time (independent chains in one
+    // vector register of four lanes: the same IEEE operations per lane as one at a time, the
+    // bits unchanged; a GCC/Clang vector type, so that no compiler's vectoriser has to find
+    // the lanes), then one at a time.
     void eval(const double* x, int n, cplx* out) const
     {
         int p = 0;
-        for (; p + 4 <= n; p += 4) eval_block<4>(x + p, out + p);
-        for (; p < n; ++p) eval_block<1>(x + p, out + p);
+        for (; p + 4 <= n; p += 4) eval4(x + p, out + p);
+        for (; p < n; ++p) out[p] = (*this)(x[p]);
     }
-    template <int B>
-    void eval_block(const double* x, cplx* out) const
+    typedef double Lanes4 __attribute__((vector_size(32)));
+    void eval4(const double* x, cplx* out) const
     {
-        double t[B], t2[B], b1r[B], b2r[B], b1i[B], b2i[B];
-        for (int q = 0; q < B; ++q) {
-            t[q] = (2.0 * x[q] - lo - hi) / (hi - lo);
-            t2[q] = 2.0 * t[q];
-            b1r[q] = b2r[q] = b1i[q] = b2i[q] = 0.0;
-        }
+        const Lanes4 xs = {x[0], x[1], x[2], x[3]};
+        const Lanes4 t = (2.0 * xs - lo - hi) / (hi - lo), t2 = 2.0 * t;
+        Lanes4 b1r = {}, b2r = {}, b1i = {}, b2i = {};
         for (size_t k = c.size() - 1; k >= 1; --k) {
-            const double cr = c[k].real(), ci = c[k].imag();
-            for (int q = 0; q < B; ++q) {
-                const double r0 = t2[q] * b1r[q] - b2r[q] + cr;
-                const double i0 = t2[q] * b1i[q] - b2i[q] + ci;
-                b2r[q] = b1r[q];
-                b1r[q] = r0;
-                b2i[q] = b1i[q];
-                b1i[q] = i0;
-            }
+            const Lanes4 r0 = t2 * b1r - b2r + c[k].real();
+            const Lanes4 i0 = t2 * b1i - b2i + c[k].imag();
+            b2r = b1r;
+            b1r = r0;
+            b2i = b1i;
+            b1i = i0;
         }
-        for (int q = 0; q < B; ++q)
-            out[q] =
-                cplx(t[q] * b1r[q] - b2r[q] + c[0].real(), t[q] * b1i[q] - b2i[q] + c[0].imag());
+        const Lanes4 re = t * b1r - b2r + c[0].real(), im = t * b1i - b2i + c[0].imag();
+        for (int q = 0; q < 4; ++q) out[q] = cplx(re[q], im[q]);
     }
     cplx operator()(double x) const
     {

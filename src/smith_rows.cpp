@@ -3,6 +3,8 @@
 // §4.14).
 #include "smith_collocation.hpp"
 
+#include <algorithm>
+
 namespace mistflut {
 namespace smith_detail {
 
@@ -60,6 +62,54 @@ MF_SIMD_CLONES void kernel_rows_tabulated(const KernelFit& kf, const LevelTable&
         for (; j0 + 8 <= N; j0 += 8) tabulated_columns<8>(coef, base, N, j0, row);
         for (; j0 + 4 <= N; j0 += 4) tabulated_columns<4>(coef, base, N, j0, row);
         for (; j0 < N; ++j0) tabulated_columns<1>(coef, base, N, j0, row);
+    }
+}
+
+// The kernel's part of the collocation rows, integrated directly: the Cauchy principal
+// values, P log|x| through the cosine transform and the exact moments, R by Gauss-Legendre on
+// each side of th_i. Row i starts at a[i * lda]. An AVX2 clone like the tabulated rows: the
+// fits' Clenshaw chains and the basis products are independent lanes (the same bits).
+MF_SIMD_CLONES void kernel_rows_direct(const KernelFit& kf, const LogTransform& lt, int N, cplx* a,
+                                       int lda)
+{
+    const int M = lt.M;
+    const int nr = int(std::max(kf.reg[0].c.size(), kf.reg[1].c.size()));
+    const int period = 2 * N + 1;  // th_i = 2 pi i/period
+    const std::vector<double> ct = collocation_cosines(N);
+    const int maxpts = std::max(M, kMaxGauss);
+    std::vector<double> xs(maxpts), bas(size_t(N) * kMaxGauss), lam(M + N + 2);
+    std::vector<cplx> pv(maxpts), g(M);
+    for (int i = 0; i < N; ++i) {
+        const int ii = i + 1;
+        const double th0 = 2.0 * ii * pi / period;
+        const double c0 = ct[ii];
+        const double X = 0.5 * (1.0 - c0);
+        cplx* row = a + size_t(i) * lda;
+        // log part: cosine coefficients g_m of P((cos th - cos th0)/2), then the exact moments
+        for (int l = 0; l < M; ++l) xs[l] = 0.5 * (lt.nodes[l] - c0);
+        kf.logc.eval(xs.data(), M, pv.data());
+        chebyshev_transform(pv.data(), M, lt.tab, g.data());
+        fill_log_moments(ct, ii, M + N + 2, lam.data());
+        for (int m = 0; m < M; ++m)
+            for (int j = 0; j < N; ++j) row[j] += g[m] * log_weight(lam.data(), m, j);
+        // regular part: Gauss-Legendre on each side of th0
+        for (int sd = 0; sd < 2; ++sd) {
+            const double len = sd == 0 ? th0 : pi - th0;
+            const GaussRule& gq = gauss_cached(regular_points(nr, N, len));
+            const int np = int(gq.x.size());
+            for (int k = 0; k < np; ++k) {
+                const double th = sd == 0 ? th0 * gq.x[k] : th0 + len * gq.x[k];
+                const double c = std::cos(th), s = std::sin(th);
+                xs[k] = X - 0.5 * (1.0 - c);
+                basis_values(c, s, N, &bas[size_t(k) * N]);
+            }
+            kf.reg[sd].eval(xs.data(), np, pv.data());
+            for (int k = 0; k < np; ++k) {
+                const cplx kr = pv[k] * (0.5 * gq.w[k] * len);
+                const double* bk = &bas[size_t(k) * N];
+                for (int j = 0; j < N; ++j) row[j] += kr * bk[j];
+            }
+        }
     }
 }
 
