@@ -22,8 +22,8 @@ const cplx kI(0.0, 1.0);
 constexpr int kTailOrder = 16;
 // Points on the Cauchy contour |v| = 1/(h n1) for the tail's Taylor coefficients: the
 // trapezoidal rule aliases coefficient k with k + kContour, (1/kTailRatio)^(kContour - J) =
-// 5^-32 relative: far below rounding.
-constexpr int kContour = 48;
+// 5^-24 = 6e-17 relative: below rounding (48 points, 5^-32, cost a sixth more for nothing).
+constexpr int kContour = 40;
 // Terms of the expansion of Li_j(e^w) about w = 0 (radius 2 pi): |w| <= pi gives 2^-56.
 constexpr int kLiTerms = 56;
 // Explicit modes until h n1 >= kTailRatio times the singular radius of the tail expansion.
