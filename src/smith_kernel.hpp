@@ -127,7 +127,8 @@ void direct_sums(cplx q, int n1, int J, cplx out[]);
 // (s, xi, M, n1, jt, keep_direct_log). shared_tail gives null when the cache is full; the
 // kernel then computes the same samples itself (the same bits: whether a table exists never
 // changes a result). shared_samples gives the two directions at point k of fit level l on side
-// (0: [0, 1], 1: [-1, 0]), building that level on first use.
+// (0: [0, 1], 1: [-1, 0]), building that level on first use; a point the level shares with the
+// one before (l > 0, k % 3 == 1), which the fit never samples, is a logic_error.
 class SharedTail;
 std::shared_ptr<SharedTail> shared_tail(const Flow& f, bool keep_direct_log);
 const TailSample* shared_samples(SharedTail& t, const Flow& f, int l, int side, int k);

@@ -6,6 +6,7 @@
 #include <array>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 
 #include "smith_kernel.hpp"
 
@@ -214,6 +215,8 @@ std::shared_ptr<SharedTail> shared_tail(const Flow& f, bool keep_direct_log)
 
 const TailSample* shared_samples(SharedTail& t, const Flow& f, int l, int side, int k)
 {
+    if (l > 0 && k % 3 == 1)  // the fit takes that point's value from level l - 1
+        throw std::logic_error("shared_samples: point shared with the level before");
     std::call_once(t.built[l], [&] { build_level(t, f, l); });
     return &t.at[l][(size_t(side) * fit_level(l).n + k) * 2];
 }

@@ -12,6 +12,7 @@ mf_register_gtest(test_reference)
 
 mf_test(test_smith mf_smith)
 mf_test(test_smith_numerics mf_smith)
+mf_test(test_smith_tail mf_smith)
 mf_test(test_smith_checks mf_smith mf_reference)
 mf_test(test_ring mf_ring mf_flutter)
 mf_test(test_flutter mf_flutter mf_ring mf_smith)
