@@ -98,9 +98,8 @@ double worst_ratio(const Cascade& c, double beta, int* checked)
 // Expected: the shared samples' S_j equal the long-double term-by-term sums. Tolerance:
 // |difference| / (eps x scale) below 30 (LAPACK TESTING's threshold for a scaled residual),
 // the scale being the size of what the sample's method adds up (its expansion, partial sums,
-// pole and log parts); seen: at most 0.57. The old per-phase expansion polynomial at the
-// high-Mach point would not have met it: it was 1e-8 off a long-double evaluation of the
-// kernel. Points where the long-double sum would need more than 4 million terms are left
+// pole and log parts); seen: at most 0.57. Points where the long-double sum would need more
+// than 4 million terms are left
 // out; at least 90 % are checked (all of them here). Geometries: TP125 (n1 = 3 to 6, the
 // direct and expansion zones) and the high-Mach hard point of bench_smith (M 0.9, lam 4,
 // s/c 1, STAGGR 40: rad/h > 1.25, a lowered tail order).
