@@ -4,13 +4,15 @@
 // ~830 explicit modes a side, long-double tail); the two hard points of the converged
 // solution, 8 phases each (M = 0.9 with lam = 4 at s/c 1, STAGGR 40; s/c = 0.3 at STAGGR = 10,
 // M 0 and M 0.9, lam 1.5: the neighbour's leading edge 0.052 chord off the blade); and, opt-in
-// (--benchmark_filter=DomainGrid), the whole 240-point grid of issue 19 (M 0 to 0.95, s/c 0.3 to
+// (--benchmark_filter=DomainGrid), the whole 240-point domain grid (M 0 to 0.95, s/c 0.3 to
 // 1.2, STAGGR 10 to 70, lam 0.3 to 4, 8 phases each), which counts the points that fail.
 // Figures (callgrind instructions per pass, tables built; docs/theory.md §4.14 Cost, §4.16):
-// Tp125Converged 124.0 M -> 107.0 M (about 8.9 ms at 12 instructions/ns; the issue asks 4 ms),
-// Tp125Legacy/5 115.2 M -> 98.7 M, /4 126.8 M -> 109.6 M, HardHighMach 84.6 M -> 74.8 M,
-// HardTightStagger/0 3.78 G -> 3.74 G (/90: 3.9 s of CPU either way); the coefficients
-// bit-identical.
+// Tp125Converged 107.0 M -> 105.9 M -> 60.9 M (7.6 ms -> 5.3 ms of CPU on one core of a
+// machine at 11.5-14 instructions/ns; the issue asks 4 ms), Tp125Legacy/5 97.7 M -> 57.8 M,
+// /4 108.5 M -> 63.0 M, HardHighMach 74.7 M -> 46.5 M, HardTightStagger/0 3.57 G -> 2.34 G
+// (/90: 3.2-3.4 s of CPU either way); LargeGapPhase (one phase again and again, so its shared
+// long-double tail sums are computed once) converged 3.06 ms -> 0.82 ms, legacy 4.24 ms ->
+// 2.07 ms. The coefficients within 1.2e-14 of the earlier revision at TP125.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
