@@ -4,6 +4,7 @@
 // Chebyshev fits (smith_kernel.cpp). c = U = rho = 1 throughout; x = X - X0 along the chord.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,8 @@ const cplx kI(0.0, 1.0);
 constexpr int kTailOrder = 16;
 // Points on the Cauchy contour |v| = 1/(h n1) for the tail's Taylor coefficients: the
 // trapezoidal rule aliases coefficient k with k + kContour, (1/kTailRatio)^(kContour - J) =
-// 5^-32 relative: far below rounding.
-constexpr int kContour = 48;
+// 5^-24 = 6e-17 relative: below rounding (48 points, 5^-32, cost a sixth more for nothing).
+constexpr int kContour = 40;
 // Terms of the expansion of Li_j(e^w) about w = 0 (radius 2 pi): |w| <= pi gives 2^-56.
 constexpr int kLiTerms = 56;
 // Explicit modes until h n1 >= kTailRatio times the singular radius of the tail expansion.
@@ -30,6 +31,9 @@ constexpr double kTailRatio = 5.0;
 // Explicit modes with |gam| below kBorderGam min(1, h) are bordered (their near-divergent
 // rank-one part becomes an extra unknown): 1/gam would amplify rounding otherwise.
 constexpr double kBorderGam = 0.1;
+// Lanes of the tail weights' Horner chains (weighted_tail): kTailOrder + 1 = 17 rounded up
+// to a multiple of four (AVX2's width in doubles).
+constexpr int kWeightLanes = 20;
 // Within kLimitBeta rad of Eq. (4) the value is the limit (the double-root formulas): the
 // secant through the square-root branch point loses half the digits closer than that.
 constexpr double kLimitBeta = 1e-6;
@@ -37,18 +41,17 @@ constexpr double kLimitBeta = 1e-6;
 // the explicit modes nearly cancel Li_j, losing about log10(n1^J) digits.
 constexpr int kDoubleTail = 32;
 
+// Where the tail sums switch method, in |q| = e^{Re w}: below kDirectQ the direct sum
+// (q^N falls by 4 per term, 1e-18 after 30 terms); where the expansion would need a 2 pi i
+// shift (|Im w| >= pi), the direct sum still below kShiftedDirectQ (1e-18 after 40 terms).
+constexpr double kDirectQ = 0.25;
+constexpr double kShiftedDirectQ = 0.35;
+// The direct sums stop when |q^N|^2 falls below this (|q^N| < 1e-18, below rounding).
+constexpr double kDirectStop = 1e-36;
+
 // zeta(n) for every n the polylogarithm expansions use.
 using KernelZeta = ZetaTable<-kLiTerms, kTailOrder + 1>;
 const KernelZeta& zeta();
-
-// The polynomials G_N, N < count(), in one array: G_N's coefficients are c[at[N] .. at[N + 1])
-// (one allocation per side and direction instead of one per N).
-struct TailSums {
-    std::vector<cplx> c;
-    std::vector<size_t> at;
-    size_t count() const { return at.empty() ? 0 : at.size() - 1; }
-    cplx operator()(size_t N, double x) const { return poly_at(&c[at[N]], at[N + 1] - at[N], x); }
-};
 
 // One explicit mode: roots and the two-sided amplitude.
 struct Mode {
@@ -73,19 +76,18 @@ struct Flow {
     // tail: [side][sigma] Taylor coefficients in v of A and of eps = |u| - gam
     cplx ta[2][2][kTailOrder + 1];
     cplx te[2][kTailOrder + 1];
-    // F_j(y) = sum_d fy[side][sigma][j][d] y^d, the weight of Li_j in the tail (tail_weights)
+    // F_j(y) = sum_d fy[side][sigma][j][d] y^d, the weight of Li_j in the tail; fyr/fyi the
+    // same transposed, [side][sigma][d][j], real and imaginary parts, zero for j < d and
+    // j > jt (the lanes of weighted_tail)
     cplx fy[2][2][kTailOrder + 1][kTailOrder + 1];
+    double fyr[2][2][kTailOrder + 1][kWeightLanes], fyi[2][2][kTailOrder + 1][kWeightLanes];
     std::vector<int> border;  // indices into modes
     bool near_resonance = false;
-    // The tail as polynomials in x on each side (tail_polynomials): w = wc x, y = yc x,
-    // lpoly: P's part -sum_{j>=1} F_j h^-j w^{j-1}/(j-1)!; gpoly[N]: G_N = sum_j F_j (hN)^-j
-    // (degree jt, N < gpoly size); zpoly: sum_j F_j h^-j times Li_j(e^w) without its log|x|
-    // and pole parts (the expansion about w = 0, kLiTerms terms). The last two only for
-    // n1 <= kDoubleTail.
-    cplx wc[2][2];
+    // P's part of the tail on each side as a polynomial in x (tail_polynomials): y = yc x,
+    // lpoly = -sum_{j>=1} F_j h^-j w^{j-1}/(j-1)! (w linear in x). The rest of the tail is
+    // read from the phase-independent samples (tail_sample) weighted by F_j.
     double yc[2] = {0.0, 0.0};
-    std::vector<cplx> lpoly[2][2], zpoly[2][2];
-    TailSums gpoly[2][2];
+    std::vector<cplx> lpoly[2][2];
 };
 
 // "beta = ... rad (... deg)" for the messages.
@@ -105,13 +107,41 @@ void roots(const Flow& f, cplx kap, cplx gam, cplx& kp, cplx& km);
 // f(k; x) = aY^2 e^{i aX x}/(a2 (lam + aX)) and its k-derivative.
 void fk(const Flow& f, cplx kap, cplx k, double x, cplx& val, cplx& der);
 
+// One direction (sigma) of the tail at a point x, as far as it does not depend on the phase:
+// w = i sigma h (t + i sigma y), q = e^w and the sums s[j] = sum_{N >= n1} q^N / N^j,
+// j = 0..jt (tail_sums: directly, or from the expansion of Li_j about w = 0 less the explicit
+// modes' terms), with the pole -1/w of Li_0 apart (pole; 0 where not separate) and the log|x|
+// part of the Li_j left in when log_kept. t, y and so q depend on the geometry (s, xi, M)
+// alone, the sums also on n1 and jt: not on beta or lam. keep_direct_log: as kernel_regular's.
+struct TailSample {
+    cplx w, q, pole;
+    bool log_kept = false;
+    cplx s[kTailOrder + 1];
+};
+TailSample tail_sample(const Flow& f, double x, int si, bool keep_direct_log);
+// S_j = sum_{N >= n1} q^N/N^j, j = 0..J, summed from q^n1 until |q^N| < 1e-18 (at most
+// kDirectMax terms).
+constexpr int kDirectMax = 200;
+void direct_sums(cplx q, int n1, int J, cplx out[]);
+// The tail samples of the kernel fits' points, shared by the phases of one cascade: the key is
+// (s, xi, M, n1, jt, keep_direct_log). shared_tail gives null when the cache is full; the
+// kernel then computes the same samples itself (the same bits: whether a table exists never
+// changes a result). shared_samples gives the two directions at point k of fit level l on side
+// (0: [0, 1], 1: [-1, 0]), building that level on first use; a point the level shares with the
+// one before (l > 0, k % 3 == 1), which the fit never samples, is a logic_error.
+class SharedTail;
+std::shared_ptr<SharedTail> shared_tail(const Flow& f, bool keep_direct_log);
+const TailSample* shared_samples(SharedTail& t, const Flow& f, int l, int side, int k);
+
 // P(x), the coefficient of log|x| in Kr(x), x != 0.
 cplx log_coefficient(const Flow& f, double x);
 // Kr(x) = K(x) - C0/x - P(x) log|x|, x != 0, without the rank-one parts of bordered modes;
 // *logc_out gets P(x) as computed beside it (the same polynomials). keep_direct_log: the
 // directly summed tail directions keep their log part (returned in Kr, left out of *logc_out),
 // so that no large P log|x| is subtracted and added back.
-cplx kernel_regular(const Flow& f, double x, cplx* logc_out, bool keep_direct_log = false);
+// ts: the two directions' tail samples at x (shared_samples), or null to compute them here.
+cplx kernel_regular(const Flow& f, double x, cplx* logc_out, bool keep_direct_log = false,
+                    const TailSample* ts = nullptr);
 
 // The kernel on the blade, split: Kr(x) = P(x) log|x| + R(x), P on [-1, 1], R on each side.
 struct KernelFit {

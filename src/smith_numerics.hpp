@@ -58,6 +58,13 @@ inline std::complex<double> times(std::complex<double> a, std::complex<double> b
     return std::complex<double>(a.real() * b.real() - a.imag() * b.imag(),
                                 a.real() * b.imag() + a.imag() * b.real());
 }
+// e^z as polar(e^Re z, Im z): glibc's complex exp computes it so for finite z (the same bits;
+// checked on 10^7 random arguments), without its dispatch over special values. Non-finite
+// input gives non-finite output, which the callers' checks catch.
+inline std::complex<double> exp_polar(std::complex<double> z)
+{
+    return std::polar(std::exp(z.real()), z.imag());
+}
 
 // sum_{k<n} c_k x^k, by four interleaved Horner chains in x^4 (sum_r x^r P_r(x^4)): a quarter
 // of the latency of one chain (0 for n = 0).
@@ -104,7 +111,7 @@ void chebyshev_transform(const cplx* v, int n, const std::vector<double>& tab, c
 
 // The adaptive fit's sizes n = 27 * 3^l, l < kFitLevels (27 to 729; 729 resolves a kernel
 // whose nearest singularity is 0.02 chord off the blade, the closest neighbour the deck allows): quarter_cosines(n) and the transform
-// as a matrix, mat[m * n + k] = tab[m (2k + 1) mod 4n] (the same numbers and order of summation
+// as a matrix, mat[k * n + m] = tab[m (2k + 1) mod 4n] (the same numbers and order of summation
 // as chebyshev_transform). Built once per process, immutable.
 constexpr int kFitLevels = 4;
 struct FitLevel {
@@ -119,36 +126,32 @@ const FitLevel& fit_level(int l);
 struct ChebSeries {
     double lo = -1.0, hi = 1.0;
     std::vector<cplx> c;
-    // The same Clenshaw recurrence at n points, B at a time (independent chains in registers).
+    // The same Clenshaw recurrence at n points, four at a time (independent chains in one
+    // vector register of four lanes: the same IEEE operations per lane as one at a time, the
+    // bits unchanged; a GCC/Clang vector type, so that no compiler's vectoriser has to find
+    // the lanes), then one at a time.
     void eval(const double* x, int n, cplx* out) const
     {
         int p = 0;
-        for (; p + 4 <= n; p += 4) eval_block<4>(x + p, out + p);
-        for (; p < n; ++p) eval_block<1>(x + p, out + p);
+        for (; p + 4 <= n; p += 4) eval4(x + p, out + p);
+        for (; p < n; ++p) out[p] = (*this)(x[p]);
     }
-    template <int B>
-    void eval_block(const double* x, cplx* out) const
+    typedef double Lanes4 __attribute__((vector_size(32)));
+    void eval4(const double* x, cplx* out) const
     {
-        double t[B], t2[B], b1r[B], b2r[B], b1i[B], b2i[B];
-        for (int q = 0; q < B; ++q) {
-            t[q] = (2.0 * x[q] - lo - hi) / (hi - lo);
-            t2[q] = 2.0 * t[q];
-            b1r[q] = b2r[q] = b1i[q] = b2i[q] = 0.0;
-        }
+        const Lanes4 xs = {x[0], x[1], x[2], x[3]};
+        const Lanes4 t = (2.0 * xs - lo - hi) / (hi - lo), t2 = 2.0 * t;
+        Lanes4 b1r = {}, b2r = {}, b1i = {}, b2i = {};
         for (size_t k = c.size() - 1; k >= 1; --k) {
-            const double cr = c[k].real(), ci = c[k].imag();
-            for (int q = 0; q < B; ++q) {
-                const double r0 = t2[q] * b1r[q] - b2r[q] + cr;
-                const double i0 = t2[q] * b1i[q] - b2i[q] + ci;
-                b2r[q] = b1r[q];
-                b1r[q] = r0;
-                b2i[q] = b1i[q];
-                b1i[q] = i0;
-            }
+            const Lanes4 r0 = t2 * b1r - b2r + c[k].real();
+            const Lanes4 i0 = t2 * b1i - b2i + c[k].imag();
+            b2r = b1r;
+            b1r = r0;
+            b2i = b1i;
+            b1i = i0;
         }
-        for (int q = 0; q < B; ++q)
-            out[q] =
-                cplx(t[q] * b1r[q] - b2r[q] + c[0].real(), t[q] * b1i[q] - b2i[q] + c[0].imag());
+        const Lanes4 re = t * b1r - b2r + c[0].real(), im = t * b1i - b2i + c[0].imag();
+        for (int q = 0; q < 4; ++q) out[q] = cplx(re[q], im[q]);
     }
     cplx operator()(double x) const
     {
@@ -176,10 +179,19 @@ void chop(ChebSeries& s, double tol);
 // the routine is asked for and above the rounding of the modal sums.
 constexpr double kFitTol = 1e-14;
 
-// Chebyshev interpolant of fn on [lo, hi] from n = 27, 81, 243, 729 first-kind points (nested: each
-// level triples the last and reuses its samples) until resolved(kFitTol), then chopped.
+// Point k of the fit's level l (n = 27 * 3^l first-kind points) on [lo, hi]: the one
+// formula for every sampler of a fit, so that shared tabulations see the same x.
+inline double fit_point(double lo, double hi, int l, int k)
+{
+    return 0.5 * (lo + hi) + 0.5 * (hi - lo) * fit_level(l).tab[size_t(2 * k + 1)];
+}
+
+// Chebyshev interpolant of fn(x, l, k) (x = fit_point(lo, hi, l, k)) on [lo, hi] from
+// n = 27, 81, 243, 729 first-kind points (nested: each level triples the last and reuses its
+// samples, point k of level l being point 3k + 1 of level l + 1) until resolved(kFitTol), then
+// chopped.
 template <class Fn>
-ChebSeries adaptive_fit(Fn fn, double lo, double hi)
+ChebSeries adaptive_fit_indexed(Fn fn, double lo, double hi)
 {
     std::vector<cplx> v;
     ChebSeries s;
@@ -187,14 +199,13 @@ ChebSeries adaptive_fit(Fn fn, double lo, double hi)
     s.hi = hi;
     for (int n = 27, l = 0;; n *= 3, ++l) {
         const FitLevel& level = fit_level(l);
-        const std::vector<double>& tab = level.tab;
         std::vector<cplx> w(n);
         for (int k = 0; k < n; ++k) {
             if (n > 27 && k % 3 == 1) {
                 w[k] = v[k / 3];
                 continue;
             }
-            w[k] = fn(0.5 * (lo + hi) + 0.5 * (hi - lo) * tab[2 * k + 1]);
+            w[k] = fn(fit_point(lo, hi, l, k), l, k);
         }
         v.swap(w);
         s.c.assign(n, 0.0);
@@ -203,6 +214,13 @@ ChebSeries adaptive_fit(Fn fn, double lo, double hi)
     }
     chop(s, kFitTol);
     return s;
+}
+
+// The same for fn(x).
+template <class Fn>
+ChebSeries adaptive_fit(Fn fn, double lo, double hi)
+{
+    return adaptive_fit_indexed([&](double x, int, int) { return fn(x); }, lo, hi);
 }
 
 }  // namespace smith_detail
