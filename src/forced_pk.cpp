@@ -20,15 +20,33 @@ namespace {
 
 constexpr int anchors = 7;  // frozen-load decompositions of held_speed_poles
 
-// Lobatto node i of n intervals, x = cos(pi i / n), on the panel [lo, hi]
-// through Omega = lo + (hi - lo) sin^2(pi s / 2), s = (1 + x)/2: a square-root
-// branch point at either end (an acoustic resonance crossing) becomes
-// analytic in s.
-double lobatto(double lo, double hi, int i, int n)
+// The inverse of the panel's map (panel_node) at q = (Omega - lo)/(hi - lo)
+// clipped to [0, 1], and dOmega/dx
+// there (x = 2 s - 1; 0 at a branch end, where the slope is infinite).
+double panel_s(const ChebyshevSeries& p, double q, double& domega_dx)
 {
-    const double sn = std::sin(0.25 * pi * (1.0 + std::cos(pi * i / n)));
-    return lo + (hi - lo) * sn * sn;
+    const double width = p.hi - p.lo;
+    if (p.branch_lo && p.branch_hi) {
+        const double s = 2.0 / pi * std::asin(std::sqrt(q));
+        domega_dx = 0.25 * pi * width * std::sin(pi * s);
+        return s;
+    }
+    if (p.branch_lo) {
+        const double s = std::sqrt(q);
+        domega_dx = width * s;
+        return s;
+    }
+    if (p.branch_hi) {
+        const double s = 1.0 - std::sqrt(1.0 - q);
+        domega_dx = width * (1.0 - s);
+        return s;
+    }
+    domega_dx = 0.5 * width;
+    return q;
 }
+
+// Lobatto node i of n intervals on [lo, hi] with both ends branch points.
+double lobatto(double lo, double hi, int i, int n) { return panel_node(lo, hi, i, n); }
 
 // The Chebyshev coefficients of the values f[i] at the n + 1 Lobatto nodes:
 // a_j = (2/n) sum'' f_i cos(pi i j / n), a_0 and a_n halved.
@@ -78,10 +96,9 @@ void add_panel(const ChebyshevSeries& s, double omega, std::vector<cplx>& value,
                std::vector<cplx>* slope)
 {
     const std::size_t n = s.coef.size(), size = s.coef[0].size();
-    const double width = s.hi - s.lo;
-    const double q = std::min(1.0, std::max(0.0, (omega - s.lo) / width));
-    const double sv = 2.0 / pi * std::asin(std::sqrt(q)), x = 2.0 * sv - 1.0;
-    const double domega_dx = 0.25 * pi * width * std::sin(pi * sv);  // 0 at a panel's end
+    const double q = std::min(1.0, std::max(0.0, (omega - s.lo) / (s.hi - s.lo)));
+    double domega_dx = 0.0;  // 0 at a branch end
+    const double x = 2.0 * panel_s(s, q, domega_dx) - 1.0;
     // T_j(x) and T_j'(x) = j U_{j-1}(x) by their recurrences.
     std::vector<double> t(n), dt(n, 0.0), u(n + 1);
     t[0] = 1.0;
@@ -102,6 +119,27 @@ void add_panel(const ChebyshevSeries& s, double omega, std::vector<cplx>& value,
 }
 
 }  // namespace
+
+double panel_node(double lo, double hi, int i, int n, bool branch_lo, bool branch_hi)
+{
+    const double x = std::cos(pi * i / n), s = 0.5 * (1.0 + x);
+    if (branch_lo && branch_hi) {
+        const double sn = std::sin(0.25 * pi * (1.0 + x));
+        return lo + (hi - lo) * sn * sn;
+    }
+    if (branch_lo) return lo + (hi - lo) * s * s;
+    if (branch_hi) return hi - (hi - lo) * (1.0 - s) * (1.0 - s);
+    return lo + (hi - lo) * s;
+}
+
+ChebyshevSeries lobatto_panel(double lo, double hi, const std::vector<std::vector<cplx>>& f,
+                              bool branch_lo, bool branch_hi)
+{
+    ChebyshevSeries s = lobatto_series(lo, hi, f);
+    s.branch_lo = branch_lo;
+    s.branch_hi = branch_hi;
+    return s;
+}
 
 void series_at(const PiecewiseSeries& p, double omega, std::vector<cplx>& value,
                std::vector<cplx>* slope)
@@ -131,24 +169,28 @@ PiecewiseSeries series_times(const std::vector<cplx>& m, const PiecewiseSeries& 
 namespace {
 
 // The crossings in (lo, hi) of the cascades (functions of the frequency ratio)
-// of an N-blade row, ascending, those closer than 1e-9 relative one.
-std::vector<double> crossings_of(const std::vector<std::function<Cascade(double)>>& cascades,
-                                 int nblade, double lo, double hi)
+// of an N-blade row, each with its phase r: a sign change of beta+- - beta_r
+// on a grid of 400 intervals (the resonance once per grid point), located by
+// bisection to 1e-15 relative; unsorted.
+std::vector<std::pair<double, int>> phase_crossings_of(
+    const std::vector<std::function<Cascade(double)>>& cascades, int nblade, double lo, double hi)
 {
-    std::vector<double> out;
+    std::vector<std::pair<double, int>> out;
     const int grid = 400;
-    for (const auto& cascade : cascades)
+    for (const auto& cascade : cascades) {
+        std::vector<Resonance> at(grid + 1);
+        for (int i = 0; i <= grid; ++i) at[i] = acoustic_resonance(cascade(i == 0 ? lo : lo + (hi - lo) * i / grid));
         for (int branch = 0; branch < 2; ++branch)
             for (int r = 1; r <= nblade; ++r) {
                 const double beta = 2.0 * pi * r / nblade;
-                auto miss = [&](double w) {
-                    const Resonance res = acoustic_resonance(cascade(w));
+                auto miss_of = [&](const Resonance& res) {
                     return std::remainder((branch == 0 ? res.beta_plus : res.beta_minus) - beta,
                                           2.0 * pi);
                 };
-                double a = lo, fa = miss(a);
+                auto miss = [&](double w) { return miss_of(acoustic_resonance(cascade(w))); };
+                double a = lo, fa = miss_of(at[0]);
                 for (int i = 1; i <= grid; ++i) {
-                    double b = lo + (hi - lo) * i / grid, fb = miss(b);
+                    double b = lo + (hi - lo) * i / grid, fb = miss_of(at[i]);
                     const double next = b, fnext = fb;
                     if ((fa < 0.0) != (fb < 0.0) && std::fabs(fa) < 0.5 * pi &&
                         std::fabs(fb) < 0.5 * pi) {
@@ -161,19 +203,45 @@ std::vector<double> crossings_of(const std::vector<std::function<Cascade(double)
                                 b = m;
                             }
                         }
-                        out.push_back(0.5 * (a + b));
+                        out.emplace_back(0.5 * (a + b), r);
                     }
                     a = next;
                     fa = fnext;
                 }
             }
+    }
+    return out;
+}
+
+// The crossings in (lo, hi), ascending, those closer than 1e-9 relative one.
+std::vector<double> kept_crossings(std::vector<double> out, double lo, double hi)
+{
     std::sort(out.begin(), out.end());
-    std::vector<double> kept;  // crossings closer than 1e-9 relative are one
+    std::vector<double> kept;
     for (double w : out)
         if (w > lo * (1.0 + 1e-9) && w < hi * (1.0 - 1e-9) &&
             (kept.empty() || w - kept.back() > 1e-9 * w))
             kept.push_back(w);
     return kept;
+}
+
+// Every phase's crossings together (phase_crossings_of, kept_crossings).
+std::vector<double> crossings_of(const std::vector<std::function<Cascade(double)>>& cascades,
+                                 int nblade, double lo, double hi)
+{
+    std::vector<double> out;
+    for (const auto& x : phase_crossings_of(cascades, nblade, lo, hi)) out.push_back(x.first);
+    return kept_crossings(out, lo, hi);
+}
+
+// The cascade of a case (IBLADE 1, 2) at frequency ratio w.
+std::function<Cascade(double)> case_cascade_at(const Case& c)
+{
+    return [&c](double w) {
+        Case s = c;
+        s.rfreq = w * c.rfreq;
+        return case_cascade(s);
+    };
 }
 
 }  // namespace
@@ -185,11 +253,7 @@ std::vector<double> resonance_crossings(const Case& c, double lo, double hi)
         for (int j = 0; j < c.nstrip; ++j)
             cascades.push_back([&c, j](double w) { return strip_cascade(c, j, w); });
     } else {
-        cascades.push_back([&c](double w) {
-            Case s = c;
-            s.rfreq = w * c.rfreq;
-            return case_cascade(s);
-        });
+        cascades.push_back(case_cascade_at(c));
     }
     return crossings_of(cascades, c.nblade, lo, hi);
 }
@@ -199,6 +263,14 @@ std::vector<double> strip_resonance_crossings(const Case& c, int j, double lo, d
     return crossings_of({[&c, j](double w) { return strip_cascade(c, j, w); }}, c.nblade, lo, hi);
 }
 
+std::vector<std::vector<double>> phase_resonance_crossings(const Case& c, double lo, double hi)
+{
+    std::vector<std::vector<double>> by_phase(c.nblade);
+    for (const auto& x : phase_crossings_of({case_cascade_at(c)}, c.nblade, lo, hi))
+        by_phase[x.second - 1].push_back(x.first);
+    for (std::vector<double>& w : by_phase) w = kept_crossings(w, lo, hi);
+    return by_phase;
+}
 namespace {
 
 // scale (assemble_z(in) - the same without loads) with abar = I: the loads.

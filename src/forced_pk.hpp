@@ -27,13 +27,25 @@ constexpr double held_speed_tolerance = 1e-6;
 constexpr int held_speed_max_intervals = 64;
 
 // A Chebyshev series of vectors on the panel [lo, hi]: v(Omega) = sum_j
-// coef[j] T_j(2 s - 1), Omega = lo + (hi - lo) sin^2(pi s / 2) (a square-root
-// branch point at an end is analytic in s); panels side by side.
+// coef[j] T_j(2 s - 1), Omega = lo + (hi - lo) sin^2(pi s / 2) when both ends
+// are square-root branch points (acoustic resonance crossings: analytic in
+// s), lo + (hi - lo) s^2 or hi - (hi - lo) (1 - s)^2 when only lo or only hi
+// is, lo + (hi - lo) s when neither is (panel_node); panels side by side.
 struct ChebyshevSeries {
     double lo = 0.0, hi = 0.0;
     std::vector<std::vector<cplx>> coef;
     int term = 0;  // the strip whose share it carries (IBLADE = 3; else 0)
+    bool branch_lo = true, branch_hi = true;
 };
+
+// Lobatto node i of n intervals, x = cos(pi i / n), s = (1 + x)/2, on the
+// panel [lo, hi] through the map of ChebyshevSeries (i = 0: hi, i = n: lo).
+double panel_node(double lo, double hi, int i, int n, bool branch_lo = true,
+                  bool branch_hi = true);
+
+// The series of a panel from the values f[i] at its n + 1 nodes panel_node(.., i, n, ..).
+ChebyshevSeries lobatto_panel(double lo, double hi, const std::vector<std::vector<cplx>>& f,
+                              bool branch_lo = true, bool branch_hi = true);
 // A sum of terms, each a row of panels: a term's panels are consecutive,
 // ascending and adjoining, and every term spans [lo(), hi()].
 struct PiecewiseSeries {
@@ -67,6 +79,10 @@ std::vector<double> resonance_crossings(const Case& c, double lo, double hi);
 
 // The same for strip j's cascade alone (IBLADE = 3).
 std::vector<double> strip_resonance_crossings(const Case& c, int j, double lo, double hi);
+
+// The same for each phase beta_r = 2 pi r / N of the case's cascade alone
+// (IBLADE 1, 2; element r - 1).
+std::vector<std::vector<double>> phase_resonance_crossings(const Case& c, double lo, double hi);
 
 // One term's interpolation (IBLADE = 3: one strip's share; else all loads):
 // one panel between consecutive resonance crossings of its cascade(s).

@@ -29,12 +29,18 @@ constexpr int pk_screen_passes = 10;
 constexpr double pk_screen_width = 3e-3;
 constexpr double pk_screen_residual = 1e-12;
 constexpr int pk_screen_steps = 8;
+// The screen's coefficients (IBLADE 1, 2): each phase's Smith coefficients
+// interpolated in lam, pk_screen_order + 1 Lobatto nodes a panel, the range
+// widened by pk_screen_margin of its width (screen_modes).
+constexpr int pk_screen_order = 2;
+constexpr double pk_screen_margin = 0.1;
 
 // The screen (docs/theory.md §8.1): every report-form mode's eigenvalue near
 // its own frequency.
 struct PkScreen {
     std::vector<cplx> p;  // p[j]: report-form mode j's estimate
     int passes = 0;       // matrices assembled (groups, over all passes)
+    int smith_phases = 0;  // coefficient sets computed for the interpolation
 };
 PkScreen screen_modes(const Case& c, const std::vector<double>& support,
                       const std::vector<FlutterMode>& modes, const std::vector<PhaseResult>& phases,
