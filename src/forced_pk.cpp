@@ -45,9 +45,6 @@ double panel_s(const ChebyshevSeries& p, double q, double& domega_dx)
     return q;
 }
 
-// Lobatto node i of n intervals on [lo, hi] with both ends branch points.
-double lobatto(double lo, double hi, int i, int n) { return panel_node(lo, hi, i, n); }
-
 // The Chebyshev coefficients of the values f[i] at the n + 1 Lobatto nodes:
 // a_j = (2/n) sum'' f_i cos(pi i j / n), a_0 and a_n halved.
 ChebyshevSeries lobatto_series(double lo, double hi, const std::vector<std::vector<cplx>>& f)
@@ -327,51 +324,54 @@ namespace {
 
 using LoadsAt = std::function<std::vector<cplx>(double)>;
 
-// Level n (n + 1 nodes) checked at the n midpoints in angle, which are level
-// 2n's new nodes: the error of level n there relative to the largest entry
-// is the panel's bound, and the series kept is level 2n's (all nodes).
-ChebyshevSeries panel_series(const LoadsAt& loads, double lo, double hi, int nthreads,
-                             TermLoads& out)
+// Level n (n + 1 nodes; rule.start first) checked at the n midpoints in
+// angle, which are level 2n's new nodes: the error of level n there relative
+// to the largest entry is the panel's bound, and the series kept is level
+// 2n's (all nodes); doubled until the bound is at most rule.tolerance or n
+// reaches rule.max_intervals.
+ChebyshevSeries panel_series(const LoadsAt& loads, double lo, double hi, bool blo, bool bhi,
+                             const SeriesRule& rule, int nthreads, TermLoads& out)
 {
-    int n = 4;
+    auto node = [&](int i, int n) { return panel_node(lo, hi, i, n, blo, bhi); };
+    int n = rule.start;
     std::vector<std::vector<cplx>> f(n + 1);
-    parallel_for(n + 1, nthreads, [&](int i) { f[i] = loads(lobatto(lo, hi, i, n)); });
+    parallel_for(n + 1, nthreads, [&](int i) { f[i] = loads(node(i, n)); });
     double err = 0.0, big = 0.0;
     for (;;) {
-        const ChebyshevSeries level = lobatto_series(lo, hi, f);
+        const ChebyshevSeries level = lobatto_panel(lo, hi, f, blo, bhi);
         std::vector<std::vector<cplx>> fine(2 * n + 1);
         for (int i = 0; i <= n; ++i) fine[2 * i] = f[i];
-        parallel_for(n, nthreads,
-                     [&](int i) { fine[2 * i + 1] = loads(lobatto(lo, hi, 2 * i + 1, 2 * n)); });
+        parallel_for(n, nthreads, [&](int i) { fine[2 * i + 1] = loads(node(2 * i + 1, 2 * n)); });
         big = std::max(largest(fine), 1e-300);
         err = 0.0;
         PiecewiseSeries one;
         one.panels.push_back(level);
         std::vector<cplx> v;
         for (int i = 0; i < n; ++i) {
-            series_at(one, lobatto(lo, hi, 2 * i + 1, 2 * n), v);
+            series_at(one, node(2 * i + 1, 2 * n), v);
             for (std::size_t e = 0; e < v.size(); ++e)
                 err = std::max(err, std::abs(v[e] - fine[2 * i + 1][e]) / big);
         }
         f.swap(fine);
         n *= 2;
-        if (err <= held_speed_tolerance || n >= held_speed_max_intervals) break;
+        if (err <= rule.tolerance || n >= rule.max_intervals) break;
     }
     for (const std::vector<cplx>& v : f)
         for (const cplx& x : v)
             if (!std::isfinite(x.real()) || !std::isfinite(x.imag()))
-                throw NumericalFailure("IPK = 1 forced response: a load is not finite");
+                throw NumericalFailure("IPK = 1: an interpolated load or coefficient is not finite");
     out.bound = std::max(out.bound, err);
     out.error = std::max(out.error, err * big);
     for (int i = n; i >= 0; --i)
-        if (out.nodes.empty() || lobatto(lo, hi, i, n) > out.nodes.back())
-            out.nodes.push_back(lobatto(lo, hi, i, n));
-    return lobatto_series(lo, hi, f);
+        if (out.nodes.empty() || node(i, n) > out.nodes.back()) out.nodes.push_back(node(i, n));
+    return lobatto_panel(lo, hi, f, blo, bhi);
 }
 
-// One term on [lo, hi]: its panels (between its crossings) appended to aload.
-TermLoads term_series(const LoadsAt& loads, std::vector<double> crossings, int term, double lo,
-                      double hi, int nthreads, PiecewiseSeries& aload)
+}  // namespace
+
+TermLoads term_series(const std::function<std::vector<cplx>(double)>& loads,
+                      std::vector<double> crossings, int term, double lo, double hi,
+                      const SeriesRule& rule, int nthreads, PiecewiseSeries& aload)
 {
     TermLoads out;
     out.crossings = std::move(crossings);
@@ -379,12 +379,17 @@ TermLoads term_series(const LoadsAt& loads, std::vector<double> crossings, int t
     ends.insert(ends.end(), out.crossings.begin(), out.crossings.end());
     ends.push_back(hi);
     for (std::size_t p = 0; p + 1 < ends.size(); ++p) {
-        aload.panels.push_back(panel_series(loads, ends[p], ends[p + 1], nthreads, out));
+        const bool blo = p > 0 || rule.branch_band_ends;
+        const bool bhi = p + 2 < ends.size() || rule.branch_band_ends;
+        aload.panels.push_back(
+            panel_series(loads, ends[p], ends[p + 1], blo, bhi, rule, nthreads, out));
         aload.panels.back().term = term;
     }
-    out.converged = out.bound <= held_speed_tolerance;
+    out.converged = out.bound <= rule.tolerance;
     return out;
 }
+
+namespace {
 
 // a and b merged, ascending, equal values once.
 std::vector<double> merged(std::vector<double> a, const std::vector<double>& b)
@@ -421,11 +426,12 @@ FrequencyLoads interpolate_loads(const Case& c, double lo, double hi, int nthrea
         for (int j = 0; j < c.nstrip; ++j)
             out.terms.push_back(term_series(
                 [&c, j](double w) { return strip_held_speed_loads(c, j, w); },
-                strip_resonance_crossings(c, j, lo, hi), j, lo, hi, nthreads, out.aload));
+                strip_resonance_crossings(c, j, lo, hi), j, lo, hi, SeriesRule(), nthreads,
+                out.aload));
     } else {
         out.terms.push_back(term_series([&c](double w) { return held_speed_loads(c, w); },
-                                        resonance_crossings(c, lo, hi), 0, lo, hi, nthreads,
-                                        out.aload));
+                                        resonance_crossings(c, lo, hi), 0, lo, hi, SeriesRule(),
+                                        nthreads, out.aload));
     }
     for (const TermLoads& t : out.terms) {
         out.nodes = merged(out.nodes, t.nodes);

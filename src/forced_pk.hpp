@@ -15,6 +15,7 @@
 #include "analysis.hpp"
 #include "deck.hpp"
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -93,6 +94,24 @@ struct TermLoads {
     double error = 0.0;     // largest panel error at its last check nodes, absolute
     bool converged = true;  // bound <= held_speed_tolerance
 };
+
+// How a term is interpolated: the first level (Lobatto intervals a panel),
+// the bound aimed at and the most intervals (panel_series doubles the level
+// until its error at the next level's nodes is at most tolerance of the
+// panel's largest entry); band_ends_branch: the ends lo, hi of the band are
+// mapped as branch points too (else only the crossings are).
+struct SeriesRule {
+    int start = 4;
+    double tolerance = held_speed_tolerance;
+    int max_intervals = held_speed_max_intervals;
+    bool branch_band_ends = true;
+};
+
+// One term's series on [lo, hi] (f of the frequency ratio, a vector): one
+// panel between consecutive crossings, each by the rule; appended to series.
+TermLoads term_series(const std::function<std::vector<cplx>(double)>& f,
+                      std::vector<double> crossings, int term, double lo, double hi,
+                      const SeriesRule& rule, int nthreads, PiecewiseSeries& series);
 
 // Aload interpolated over [lo, hi]: IBLADE 1, 2 and one strip one term, whose
 // bound it states; several strips one term each (own crossings, own panels,

@@ -152,6 +152,7 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
     PkRoot rf;
     rf.lam_prev = lam0;
     rf.f_prev = lam - lam0;
+
     for (int it = 1; it <= pk_max_iterations; ++it) {
         std::vector<char> fresh(weight.size());
         for (std::size_t r = 0; r < weight.size(); ++r) fresh[r] = weight[r] > pk_phase_floor;
@@ -248,117 +249,81 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y
 }
 
 // The screen's coefficients: phase r's Smith coefficients (cfa, cma, cfq,
-// cmq) as a series in lam (phase[r - 1]; no panels: the report form's kept)
-// on the hull of lam0 and the report-form lam of the modes it is present in
-// (harmonic above pk_phase_floor), widened by pk_screen_margin of its width
-// on each side but lam0's; panels split at the phase's own resonance
-// crossings (square-root branch ends), each from pk_screen_order + 1 Lobatto
-// nodes (the report form's coefficients where a node is lam0).
+// cmq) as a series in the frequency ratio w = lam/lam0 (phase[r - 1]; no
+// panels: computed exactly at each group's lam) when the phase is present
+// (harmonic above pk_phase_floor) in more than pk_screen_exact_modes modes;
+// on the hull of lam0 and those modes' report-form lam, widened by
+// pk_screen_margin of its width on each side but lam0's, panels split at the
+// phase's own resonance crossings (branch ends), each by pk_screen_rule (the
+// report form's coefficients where a node is lam0).
 struct ScreenCoefficients {
     std::vector<PiecewiseSeries> phase;
+    double bound = 0.0;    // largest panel bound (relative, at its check nodes)
     int smith_phases = 0;  // coefficient sets computed for the nodes
 };
 
-// The phases' lam ranges (lo[r - 1] > hi[r - 1]: not present in any mode).
-void screen_ranges(const Case& c, const std::vector<FlutterMode>& modes,
-                   const std::vector<PhaseResult>& phases, std::vector<double>& lo,
-                   std::vector<double>& hi)
-{
-    const double lam0 = c.rfreq;
-    lo.assign(c.nblade, 1e300);
-    hi.assign(c.nblade, -1e300);
-    for (const FlutterMode& m : modes) {
-        const double lam = lam0 * std::sqrt(1.0 + m.p).real();
-        for (int r = 0; r < c.nblade; ++r)
-            if (!can_reuse(c, m, &phases) || m.harmonics[r] > pk_phase_floor) {
-                lo[r] = std::min({lo[r], lam, lam0});
-                hi[r] = std::max({hi[r], lam, lam0});
-            }
-    }
-    for (int r = 0; r < c.nblade; ++r) {
-        const double w = pk_screen_margin * (hi[r] - lo[r]);
-        if (lo[r] < lam0) lo[r] -= w;
-        if (hi[r] > lam0) hi[r] += w;
-    }
-}
-
-// Every phase's series (ScreenCoefficients) from the coefficients at its
-// nodes, those at one lam computed together (case_phases with the phases
-// needing that lam fresh).
 ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterMode>& modes,
                                        const std::vector<PhaseResult>& phases)
 {
     const double lam0 = c.rfreq;
-    const int n = pk_screen_order;
-    std::vector<double> lo, hi;
-    screen_ranges(c, modes, phases, lo, hi);
+    std::vector<double> lo(c.nblade, 1.0), hi(c.nblade, 1.0);  // in w
+    std::vector<int> present(c.nblade, 0);
+    for (const FlutterMode& m : modes) {
+        const double w = std::sqrt(1.0 + m.p).real();
+        for (int r = 0; r < c.nblade; ++r)
+            if (!can_reuse(c, m, &phases) || m.harmonics[r] > pk_phase_floor) {
+                lo[r] = std::min(lo[r], w);
+                hi[r] = std::max(hi[r], w);
+                ++present[r];
+            }
+    }
     ScreenCoefficients out;
     out.phase.resize(c.nblade);
-    const double all_lo = *std::min_element(lo.begin(), lo.end());
-    const double all_hi = *std::max_element(hi.begin(), hi.end());
-    if (!(all_hi > all_lo)) return out;
-    const std::vector<std::vector<double>> crossings =
-        phase_resonance_crossings(c, all_lo / lam0, all_hi / lam0);
-    std::vector<std::pair<double, int>> wanted;  // (lam, r - 1) of every node
+    const std::vector<std::vector<double>> crossings = phase_resonance_crossings(
+        c, (1.0 - pk_screen_margin) * *std::min_element(lo.begin(), lo.end()),
+        (1.0 + pk_screen_margin) * *std::max_element(hi.begin(), hi.end()));
+    SeriesRule rule;
+    rule.start = pk_screen_start;
+    rule.tolerance = pk_screen_tolerance;
+    rule.max_intervals = pk_screen_max_intervals;
+    rule.branch_band_ends = false;
     for (int r = 0; r < c.nblade; ++r) {
-        if (!(hi[r] > lo[r])) continue;
-        std::vector<double> ends{lo[r]};
+        if (present[r] <= pk_screen_exact_modes || !(hi[r] > lo[r])) continue;
+        const double width = hi[r] - lo[r];
+        if (lo[r] < 1.0) lo[r] -= pk_screen_margin * width;
+        if (hi[r] > 1.0) hi[r] += pk_screen_margin * width;
+        std::vector<double> inner;
         for (double w : crossings[r])
-            if (w * lam0 > lo[r] * (1.0 + 1e-9) && w * lam0 < hi[r] * (1.0 - 1e-9))
-                ends.push_back(w * lam0);
-        ends.push_back(hi[r]);
-        for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
-            ChebyshevSeries panel;
-            panel.lo = ends[k];
-            panel.hi = ends[k + 1];
-            panel.branch_lo = k > 0;
-            panel.branch_hi = k + 2 < ends.size();
-            out.phase[r].panels.push_back(panel);
-            for (int i = 0; i <= n; ++i)
-                wanted.emplace_back(
-                    panel_node(panel.lo, panel.hi, i, n, panel.branch_lo, panel.branch_hi), r);
-        }
-    }
-    std::sort(wanted.begin(), wanted.end());
-    std::vector<std::vector<LeCoefficients>> at(wanted.size());
-    std::vector<LeCoefficients> value(wanted.size());
-    for (std::size_t g = 0, e = 0; g < wanted.size(); g = e) {
-        std::vector<char> fresh(c.nblade, 0);
-        for (e = g; e < wanted.size() && wanted[e].first == wanted[g].first; ++e)
-            fresh[wanted[e].second] = 1;
-        Case s = c;
-        s.rfreq = wanted[g].first;
-        const bool report = s.rfreq == lam0;
-        const std::vector<PhaseResult> got = report ? phases : case_phases(s, phases, fresh);
-        for (std::size_t k = g; k < e; ++k) value[k] = got[wanted[k].second].smith.c;
-        if (!report) out.smith_phases += static_cast<int>(e - g);
-    }
-    for (int r = 0; r < c.nblade; ++r)
-        for (ChebyshevSeries& panel : out.phase[r].panels) {
-            std::vector<std::vector<cplx>> f(n + 1);
-            for (int i = 0; i <= n; ++i) {
-                const double lam =
-                    panel_node(panel.lo, panel.hi, i, n, panel.branch_lo, panel.branch_hi);
-                const auto k = std::lower_bound(wanted.begin(), wanted.end(),
-                                                std::make_pair(lam, r)) - wanted.begin();
-                const LeCoefficients& le = value[k];
-                f[i] = {le.cfa, le.cma, le.cfq, le.cmq};
+            if (w > lo[r] * (1.0 + 1e-9) && w < hi[r] * (1.0 - 1e-9)) inner.push_back(w);
+        auto coefficients = [&](double w) {
+            LeCoefficients le = phases[r].smith.c;
+            if (w != 1.0) {
+                Case s = c;
+                s.rfreq = w * lam0;
+                std::vector<char> fresh(c.nblade, 0);
+                fresh[r] = 1;
+                le = case_phases(s, phases, fresh)[r].smith.c;
+                ++out.smith_phases;
             }
-            panel = lobatto_panel(panel.lo, panel.hi, f, panel.branch_lo, panel.branch_hi);
-        }
+            return std::vector<cplx>{le.cfa, le.cma, le.cfq, le.cmq};
+        };
+        const TermLoads t = term_series(coefficients, inner, r, lo[r], hi[r], rule, 1, out.phase[r]);
+        out.bound = std::max(out.bound, t.bound);
+    }
     return out;
 }
 
 // The report form's phases with the coefficients of the series at lam
 // (outside a phase's range those of its nearer end).
 std::vector<PhaseResult> screen_phases(const ScreenCoefficients& s,
-                                       const std::vector<PhaseResult>& phases, double lam)
+                                       const std::vector<PhaseResult>& phases, double lam,
+                                       double phases_lam0)
 {
     std::vector<PhaseResult> out = phases;
     std::vector<cplx> v;
     for (std::size_t r = 0; r < out.size(); ++r) {
         if (s.phase[r].panels.empty()) continue;
-        series_at(s.phase[r], lam, v);
+        series_at(s.phase[r], lam / phases_lam0, v);
         out[r].smith.c = LeCoefficients{v[0], v[1], v[2], v[3]};
     }
     return out;
@@ -401,9 +366,12 @@ void screen_pass(const Case& c, const std::vector<double>& support,
         }
         const double at = 0.5 * (t[order[g]].lam + t[order[e - 1]].lam);
         const bool series = !coefficients.phase.empty();
-        const std::vector<PhaseResult> at_lam =
-            series ? screen_phases(coefficients, phases, at) : std::vector<PhaseResult>();
-        if (series) fresh.assign(c.nblade, 0);
+        if (series)  // the interpolated phases are not recomputed
+            for (int r = 0; r < c.nblade; ++r)
+                fresh[r] = coefficients.phase[r].panels.empty() && (!reuse || fresh[r]);
+        const std::vector<PhaseResult> at_lam = series
+            ? screen_phases(coefficients, phases, at, lam0)
+            : std::vector<PhaseResult>();
         const FlutterInput in = pk_input(c, support, at, damping_frequency_ratio,
                                          series ? &at_lam : reuse ? &phases : nullptr, fresh);
         const std::vector<cplx> z = assemble_z_pk(in, lam0);

@@ -29,10 +29,16 @@ constexpr int pk_screen_passes = 10;
 constexpr double pk_screen_width = 3e-3;
 constexpr double pk_screen_residual = 1e-12;
 constexpr int pk_screen_steps = 8;
-// The screen's coefficients (IBLADE 1, 2): each phase's Smith coefficients
-// interpolated in lam, pk_screen_order + 1 Lobatto nodes a panel, the range
-// widened by pk_screen_margin of its width (screen_modes).
-constexpr int pk_screen_order = 2;
+// The screen's coefficients (IBLADE 1, 2; screen_modes): the Smith
+// coefficients of a phase present in more than pk_screen_exact_modes modes
+// interpolated in lam (term_series: pk_screen_start Lobatto intervals a panel
+// first, doubled until the error at the next level's nodes is at most
+// pk_screen_tolerance of the panel's largest coefficient, at most
+// pk_screen_max_intervals), the range widened by pk_screen_margin of its width.
+constexpr int pk_screen_exact_modes = 2;
+constexpr int pk_screen_start = 1;
+constexpr double pk_screen_tolerance = 1e-2;
+constexpr int pk_screen_max_intervals = 16;
 constexpr double pk_screen_margin = 0.1;
 
 // The screen (docs/theory.md §8.1): every report-form mode's eigenvalue near
