@@ -248,19 +248,7 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y
     }
 }
 
-// The screen's coefficients: phase r's Smith coefficients (cfa, cma, cfq,
-// cmq) as a series in the frequency ratio w = lam/lam0 (phase[r - 1]; no
-// panels: computed exactly at each group's lam) when the phase is present
-// (harmonic above pk_phase_floor) in more than pk_screen_exact_modes modes;
-// on the hull of lam0 and those modes' report-form lam, widened by
-// pk_screen_margin of its width on each side but lam0's, panels split at the
-// phase's own resonance crossings (branch ends), each by pk_screen_rule (the
-// report form's coefficients where a node is lam0).
-struct ScreenCoefficients {
-    std::vector<PiecewiseSeries> phase;
-    double bound = 0.0;    // largest panel bound (relative, at its check nodes)
-    int smith_phases = 0;  // coefficient sets computed for the nodes
-};
+}  // namespace
 
 ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterMode>& modes,
                                        const std::vector<PhaseResult>& phases)
@@ -313,21 +301,21 @@ ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterM
     return out;
 }
 
-// The report form's phases with the coefficients of the series at lam
-// (outside a phase's range those of its nearer end).
 std::vector<PhaseResult> screen_phases(const ScreenCoefficients& s,
                                        const std::vector<PhaseResult>& phases, double lam,
-                                       double phases_lam0)
+                                       double lam0)
 {
     std::vector<PhaseResult> out = phases;
     std::vector<cplx> v;
     for (std::size_t r = 0; r < out.size(); ++r) {
         if (s.phase[r].panels.empty()) continue;
-        series_at(s.phase[r], lam / phases_lam0, v);
+        series_at(s.phase[r], lam / lam0, v);
         out[r].smith.c = LeCoefficients{v[0], v[1], v[2], v[3]};
     }
     return out;
 }
+
+namespace {
 
 // A mode in the screen: its next lam, its vector, its secant search (the
 // last evaluation, for the group correction), its estimate of p.
@@ -411,7 +399,7 @@ void screen_pass(const Case& c, const std::vector<double>& support,
 //      pk_screen_settle relative.
 PkScreen screen_modes(const Case& c, const std::vector<double>& support,
                       const std::vector<FlutterMode>& modes, const std::vector<PhaseResult>& phases,
-                      double damping_frequency_ratio, double width)
+                      double damping_frequency_ratio, double width, bool interpolate)
 {
     const double lam0 = c.iblade == 3 ? 1.0 : c.rfreq;
     const std::size_t n = modes.size();
@@ -431,9 +419,10 @@ PkScreen screen_modes(const Case& c, const std::vector<double>& support,
     }
     PkScreen out;
     ScreenCoefficients coefficients;
-    if (c.iblade != 3 && phases.size() == static_cast<std::size_t>(c.nblade))
+    if (interpolate && c.iblade != 3 && phases.size() == static_cast<std::size_t>(c.nblade))
         coefficients = screen_coefficients(c, modes, phases);
     out.smith_phases = coefficients.smith_phases;
+    out.bound = coefficients.bound;
     for (int pass = 0; pass < pk_screen_passes && !order.empty(); ++pass)
         screen_pass(c, support, modes, phases, coefficients, damping_frequency_ratio, width,
                     order, t, out.passes);

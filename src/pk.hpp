@@ -7,6 +7,7 @@
 #pragma once
 
 #include "analysis.hpp"
+#include "forced_pk.hpp"
 
 namespace mistflut {
 
@@ -42,15 +43,41 @@ constexpr int pk_screen_max_intervals = 16;
 constexpr double pk_screen_margin = 0.1;
 
 // The screen (docs/theory.md §8.1): every report-form mode's eigenvalue near
-// its own frequency.
+// its own frequency; interpolate false: every phase computed exactly at each
+// group's lam (the check of the interpolation).
 struct PkScreen {
-    std::vector<cplx> p;  // p[j]: report-form mode j's estimate
-    int passes = 0;       // matrices assembled (groups, over all passes)
+    std::vector<cplx> p;   // p[j]: report-form mode j's estimate
+    int passes = 0;        // matrices assembled (groups, over all passes)
     int smith_phases = 0;  // coefficient sets computed for the interpolation
+    double bound = 0.0;    // ScreenCoefficients::bound
 };
 PkScreen screen_modes(const Case& c, const std::vector<double>& support,
                       const std::vector<FlutterMode>& modes, const std::vector<PhaseResult>& phases,
-                      double damping_frequency_ratio = 1.0, double width = pk_screen_width);
+                      double damping_frequency_ratio = 1.0, double width = pk_screen_width,
+                      bool interpolate = true);
+
+// The screen's coefficients (IBLADE 1, 2): phase r's Smith coefficients
+// (cfa, cma, cfq, cmq) as a series in the frequency ratio w = lam/lam0
+// (phase[r - 1]; no panels: computed exactly at each group's lam) when the
+// phase is present (harmonic above pk_phase_floor) in more than
+// pk_screen_exact_modes modes; on the hull of 1 and those modes' report-form
+// w, widened by pk_screen_margin of its width on each side but w = 1's;
+// panels split at the phase's own resonance crossings (branch ends), each by
+// the rule of pk_screen_start (the report form's coefficients where a node is
+// w = 1).
+struct ScreenCoefficients {
+    std::vector<PiecewiseSeries> phase;
+    double bound = 0.0;    // largest panel bound (relative, at its check nodes)
+    int smith_phases = 0;  // coefficient sets computed for the nodes
+};
+ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterMode>& modes,
+                                       const std::vector<PhaseResult>& phases);
+
+// The report form's phases (at lam0) with the coefficients of the series at
+// lam (outside a phase's range those of its nearer end).
+std::vector<PhaseResult> screen_phases(const ScreenCoefficients& s,
+                                       const std::vector<PhaseResult>& phases, double lam,
+                                       double lam0);
 
 // Makes NPK modes of r.eigen (the report form) frequency-consistent
 // (pk_iterations, rfreq_mode set): NPK = 0 every mode; else the NPK least

@@ -109,6 +109,7 @@ target_include_directories(mf_ref_typsec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/refe
 mf_test(test_typical_section mf_ref_typsec)
 mf_test(test_blade_models mf_run mf_ref_typsec)
 mf_test(test_pk mf_run mf_ref_typsec)
+mf_test(test_pk_screen mf_run)
 mf_test(test_strips mf_run)
 mf_test(test_strip_studies mf_run)
 mf_test(test_strips_supplied mf_run)

@@ -1,0 +1,201 @@
+// The screen of IPK = 1, NPK > 0 with interpolated coefficients (src/pk.cpp
+// screen_coefficients, the series of src/forced_pk.cpp; docs/theory.md §8.1).
+// Expected values: closed forms for the series' maps, Smith's coefficients
+// computed exactly at the same lam, and the screen run with exact
+// coefficients at every group's lam (interpolate = false) as before.
+#include "analysis.hpp"
+#include "deck.hpp"
+#include "forced_pk.hpp"
+#include "pk.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+using namespace mistflut;
+
+namespace {
+
+// The nearly tuned six-blade row of tests/test_pk.cpp (TP125's cascade, six
+// blades, frequencies 1 + 1e-4 x (1, -1, 0.5, -0.3, 0.2, 0)): every phase is
+// present in all six modes, so all are interpolated.
+Case six_blade_case()
+{
+    Case c;
+    c.number = 1;
+    c.title = "SIX";
+    c.nblade = 6;
+    c.fref_hz = 1000.0;
+    c.iaero = 1;
+    c.soverc = 0.8134;
+    c.staggr_deg = 29.75;
+    c.mach = 0.795;
+    c.rfreq = 1.79;
+    c.eta = 0.44;
+    c.amu = 0.76;
+    const double x[6] = {1.0, -1.0, 0.5, -0.3, 0.2, 0.0};
+    for (double v : x) c.gamma.push_back(std::pow(1.0 + 1e-4 * v, 2) - 1.0);
+    c.dpi.assign(6, 0.0);
+    c.jrat.assign(6, 1.0);
+    c.ipk = 1;
+    c.npk = 1;
+    return c;
+}
+
+Case mistuned_tp125()
+{
+    const std::string path = std::string(MF_SOURCE_DIR) + "/reference_cases/fig13_tp125_mistuned.nml";
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    Case c = read_deck(text.str(), path, 1).at(0);
+    c.ipk = 1;
+    c.npk = 1;
+    return c;
+}
+
+// The report form of an IPK = 1 case.
+CaseResult report_form(const Case& c)
+{
+    Case r = c;
+    r.ipk = 0;
+    return analyse_case(r);
+}
+
+// The index the NPK = 1 ranking follows: least Im p, then least Re p.
+std::size_t least_stable(const std::vector<cplx>& p)
+{
+    std::size_t best = 0;
+    for (std::size_t j = 1; j < p.size(); ++j)
+        if (p[j].imag() < p[best].imag() ||
+            (p[j].imag() == p[best].imag() && p[j].real() < p[best].real()))
+            best = j;
+    return best;
+}
+
+}  // namespace
+
+// Expected: the panel maps make the closed forms polynomials in s, so the
+// series reproduces them to rounding: on [0.9, c] (plain lo, branch hi at the
+// crossing c = 1.05) w = c - (c - 0.9)(1 - s)^2 and on [c, 1.2] (branch lo,
+// plain hi) w = c + (1.2 - c) s^2, so sqrt|w - c| is linear and w^2 quartic
+// in s: level 4 is exact, its check at level 8's nodes passes and the kept
+// level 8 is exact too. 1e-13: about ten terms of size 1 rounded.
+TEST(PkScreenSeries, PlainAndBranchEndsReproduceTheirClosedForms)
+{
+    const double cross = 1.05;
+    auto f = [cross](double w) {
+        return std::vector<cplx>{cplx(w * w, 0.0), cplx(0.0, std::sqrt(std::fabs(w - cross)))};
+    };
+    SeriesRule rule;
+    rule.start = 1;
+    rule.tolerance = 1e-12;
+    rule.max_intervals = 16;
+    rule.branch_band_ends = false;
+    PiecewiseSeries s;
+    const TermLoads t = term_series(f, {cross}, 0, 0.9, 1.2, rule, 1, s);
+    ASSERT_EQ(s.panels.size(), 2u);
+    EXPECT_FALSE(s.panels[0].branch_lo);
+    EXPECT_TRUE(s.panels[0].branch_hi);
+    EXPECT_TRUE(s.panels[1].branch_lo);
+    EXPECT_FALSE(s.panels[1].branch_hi);
+    EXPECT_TRUE(t.converged);
+    std::vector<cplx> v;
+    for (int i = 0; i <= 60; ++i) {
+        const double w = 0.9 + 0.3 * i / 60.0;
+        series_at(s, w, v);
+        const std::vector<cplx> e = f(w);
+        for (std::size_t k = 0; k < e.size(); ++k)
+            EXPECT_LT(std::abs(v[k] - e[k]), 1e-13) << "w " << w << " entry " << k;
+    }
+}
+
+// Expected: at every mode's final screen lam (lam0 Re sqrt(1 + p) of its
+// estimate) the interpolated coefficients are Smith's computed there, to the
+// rule's bound: pk_screen_tolerance of the largest coefficient. That bound is
+// the coarser level's error at the kept level's new nodes, so the kept series
+// should do better; the measured error is printed.
+TEST(PkScreen, InterpolatedCoefficientsAreSmithsAtTheScreensLam)
+{
+    const Case c = six_blade_case();
+    const CaseResult r = report_form(c);
+    const ScreenCoefficients sc = screen_coefficients(c, r.eigen.modes, r.phases);
+    const PkScreen screen = screen_modes(c, r.support, r.eigen.modes, r.phases);
+    EXPECT_LE(sc.bound, pk_screen_tolerance);
+    double worst = 0.0;
+    for (const cplx& p : screen.p) {
+        Case s = c;
+        s.rfreq = c.rfreq * std::sqrt(1.0 + p).real();
+        const std::vector<PhaseResult> exact = case_phases(s);
+        const std::vector<PhaseResult> got = screen_phases(sc, r.phases, s.rfreq, c.rfreq);
+        double big = 0.0, err = 0.0;
+        for (std::size_t k = 0; k < exact.size(); ++k) {
+            ASSERT_FALSE(sc.phase[k].panels.empty());
+            const LeCoefficients &a = exact[k].smith.c, &b = got[k].smith.c;
+            for (cplx x : {a.cfa, a.cma, a.cfq, a.cmq}) big = std::max(big, std::abs(x));
+            err = std::max({err, std::abs(a.cfa - b.cfa), std::abs(a.cma - b.cma),
+                            std::abs(a.cfq - b.cfq), std::abs(a.cmq - b.cmq)});
+        }
+        worst = std::max(worst, err / big);
+        EXPECT_LE(err, pk_screen_tolerance * big) << "lam " << s.rfreq;
+    }
+    std::printf("  largest interpolation error at the screen's lam: %.2e of the largest "
+                "coefficient (bound %.0e)\n",
+                worst, pk_screen_tolerance);
+}
+
+// Expected: the interpolated screen's estimates are those of the screen with
+// exact coefficients at every group's lam (the screen before the series):
+// the estimate moves with the coefficients by about (mu/lam0^2) |1 + p| dC,
+// dC the coefficient error, at most pk_screen_tolerance times the largest
+// coefficient (0.6 here); a factor 4 is allowed for the carried estimates
+// (each mode's estimate carried along its secant from the group's lam) and
+// the non-normal rotor. And NPK = 1 follows the same mode (ND -1, the least
+// stable consistent one, tests/test_pk.cpp).
+TEST(PkScreen, InterpolatedEstimatesAreTheExactScreens)
+{
+    const Case c = six_blade_case();
+    const CaseResult r = report_form(c);
+    const PkScreen fast = screen_modes(c, r.support, r.eigen.modes, r.phases);
+    const PkScreen exact =
+        screen_modes(c, r.support, r.eigen.modes, r.phases, 1.0, pk_screen_width, false);
+    EXPECT_EQ(exact.smith_phases, 0);
+    const double q = c.amu / (c.rfreq * c.rfreq);
+    for (std::size_t j = 0; j < fast.p.size(); ++j) {
+        const double tol = 4.0 * q * std::abs(1.0 + exact.p[j]) * pk_screen_tolerance * 0.6;
+        EXPECT_NEAR(fast.p[j].real(), exact.p[j].real(), tol) << "mode " << j;
+        EXPECT_NEAR(fast.p[j].imag(), exact.p[j].imag(), tol) << "mode " << j;
+    }
+    EXPECT_EQ(least_stable(fast.p), least_stable(exact.p));
+    EXPECT_EQ(r.eigen.modes[least_stable(fast.p)].nd, -1);
+}
+
+// Expected: on the report's mistuned TP125 deck (fig13_tp125_mistuned, 38
+// blades, every phase in every mode) the interpolated screen ranks the same
+// mode first as the exact one, ND -5 (the least stable consistent mode of
+// NPK = 0 as well, Im p about -0.0008: theory §8.1, checked by running NPK =
+// 0), and its estimate is the exact screen's to the bound of the test above.
+// It needs far fewer coefficient sets than the exact screen's groups: fewer
+// than 10 per phase.
+TEST(PkScreen, MistunedTp125RanksTheSameModeFirst)
+{
+    const Case c = mistuned_tp125();
+    const CaseResult r = report_form(c);
+    const PkScreen fast = screen_modes(c, r.support, r.eigen.modes, r.phases);
+    const PkScreen exact =
+        screen_modes(c, r.support, r.eigen.modes, r.phases, 1.0, pk_screen_width, false);
+    const std::size_t j = least_stable(fast.p);
+    EXPECT_EQ(j, least_stable(exact.p));
+    EXPECT_EQ(r.eigen.modes[j].nd, -5);
+    const double q = c.amu / (c.rfreq * c.rfreq);
+    const double tol = 4.0 * q * std::abs(1.0 + exact.p[j]) * pk_screen_tolerance * 0.6;
+    EXPECT_NEAR(fast.p[j].real(), exact.p[j].real(), tol);
+    EXPECT_NEAR(fast.p[j].imag(), exact.p[j].imag(), tol);
+    EXPECT_LT(fast.smith_phases, 10 * c.nblade);
+    std::printf("  ND -5: interpolated %.6f%+.6fi, exact %.6f%+.6fi, %d coefficient sets\n",
+                fast.p[j].real(), fast.p[j].imag(), exact.p[j].real(), exact.p[j].imag(),
+                fast.smith_phases);
+}
