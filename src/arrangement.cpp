@@ -166,6 +166,7 @@ private:
 CaseResult arranged_result(const Case& s, const CaseResult& base)
 {
     CaseResult r;
+    r.phases = base.phases;  // the report form's coefficients (reuse, the screen's series)
     r.eigen = flutter_eigen(case_flutter_input(s, base, base.support, 1.0));
     if (s.ipk == 1) make_frequency_consistent(s, base.support, r);
     return r;

@@ -137,27 +137,32 @@ bool can_reuse(const Case& c, const FlutterMode& m, const std::vector<PhaseResul
 // largest 1) is at most pk_phase_floor keeps its coefficients at lam0: it
 // moves the followed eigenvalue by about |u_r| times its change, far below
 // the tolerance (in a tuned row every phase but the mode's own).
-FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
-                            const FlutterMode& start, double damping_frequency_ratio,
-                            const std::vector<PhaseResult>* reuse)
+namespace {
+
+// One stage of consistent_mode: passes from lam (the search rf so far, the
+// shape to match; by_frequency: the first pass matches by frequency within
+// the start's nodal diameter instead) until lam settles to pk_tolerance;
+// returns the mode with pk_iterations the passes. With guide, the phases
+// having a series take its coefficients at lam (no coefficient computed).
+FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
+                         const FlutterMode& start, double damping_frequency_ratio,
+                         const std::vector<PhaseResult>* reuse, const ScreenCoefficients* guide,
+                         double& lam, std::vector<cplx>& shape, PkRoot& rf, bool by_frequency)
 {
-    // IBLADE = 3: lam is the frequency ratio w/w0 of every strip's
-    // coefficients (lam_j = ratio lam_j0), lam0 = 1 (docs/theory.md §8.2).
     const bool strips = c.iblade == 3;
     const bool skip = can_reuse(c, start, reuse);
     std::vector<double> weight = start.harmonics;
     const double lam0 = strips ? 1.0 : c.rfreq;
-    std::vector<cplx> shape = start.shape;
-    double lam = lam0 * std::sqrt(1.0 + start.p).real();
-    PkRoot rf;
-    rf.lam_prev = lam0;
-    rf.f_prev = lam - lam0;
-
     for (int it = 1; it <= pk_max_iterations; ++it) {
-        std::vector<char> fresh(weight.size());
-        for (std::size_t r = 0; r < weight.size(); ++r) fresh[r] = weight[r] > pk_phase_floor;
-        const FlutterInput in =
-            pk_input(c, support, lam, damping_frequency_ratio, skip ? reuse : nullptr, fresh);
+        std::vector<char> fresh(c.nblade, 1);
+        for (std::size_t r = 0; skip && r < weight.size(); ++r) fresh[r] = weight[r] > pk_phase_floor;
+        std::vector<PhaseResult> guided;
+        if (guide) {
+            guided = screen_phases(*guide, *reuse, lam, lam0);
+            for (int r = 0; r < c.nblade; ++r) fresh[r] = fresh[r] && guide->phase[r].panels.empty();
+        }
+        const FlutterInput in = pk_input(c, support, lam, damping_frequency_ratio,
+                                         guide ? &guided : skip ? reuse : nullptr, fresh);
         const FlutterResult res = eigen_of(in, assemble_z_pk(in, lam0));
         // First pass: among the modes of the start's nodal diameter, the one
         // most nearly consistent (its frequency nearest lam/lam0); the report
@@ -170,7 +175,7 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
         for (std::size_t j = 0; j < res.modes.size(); ++j) {
             const FlutterMode& x = res.modes[j];
             double score = shape_overlap(shape, x.shape);
-            if (it == 1) {
+            if (it == 1 && by_frequency) {
                 if (any_nd && x.nd != start.nd) continue;
                 score = -std::fabs(std::sqrt(1.0 + x.p).real() - lam / lam0);
             }
@@ -198,6 +203,47 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
     msg << "IPK = 1: the mode starting at p = " << start.p << " did not settle to " << pk_tolerance
         << " in " << pk_max_iterations << " iterations (last lam " << lam << ")";
     throw NumericalFailure(msg.str());
+}
+
+}  // namespace
+
+FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
+                            const FlutterMode& start, double damping_frequency_ratio,
+                            const std::vector<PhaseResult>* reuse, const ScreenCoefficients* guide)
+{
+    // IBLADE = 3: lam is the frequency ratio w/w0 of every strip's
+    // coefficients (lam_j = ratio lam_j0), lam0 = 1 (docs/theory.md §8.2).
+    const double lam0 = c.iblade == 3 ? 1.0 : c.rfreq;
+    std::vector<cplx> shape = start.shape;
+    double lam = lam0 * std::sqrt(1.0 + start.p).real();
+    PkRoot rf;
+    rf.lam_prev = lam0;
+    rf.f_prev = lam - lam0;
+    bool by_frequency = true;
+    bool guided = false;
+    if (guide && c.iblade != 3 && reuse && reuse->size() == static_cast<std::size_t>(c.nblade))
+        for (const PiecewiseSeries& s : guide->phase) guided = guided || !s.panels.empty();
+    if (guided) {
+        // The same search on the interpolated coefficients first; the exact
+        // one then starts at its end (no earlier point: a fixed-point step
+        // first) and matches by shape. If it fails, the exact search from the
+        // report form as without a guide.
+        double lg = lam;
+        std::vector<cplx> sg = shape;
+        PkRoot rg = rf;
+        try {
+            follow_stage(c, support, start, damping_frequency_ratio, reuse, guide, lg, sg, rg,
+                         true);
+            lam = lg;
+            shape = sg;
+            rf = PkRoot();
+            rf.lam_prev = lam;
+            by_frequency = false;
+        } catch (const NumericalFailure&) {
+        }
+    }
+    return follow_stage(c, support, start, damping_frequency_ratio, reuse, nullptr, lam, shape,
+                        rf, by_frequency);
 }
 
 namespace {
@@ -399,7 +445,8 @@ void screen_pass(const Case& c, const std::vector<double>& support,
 //      pk_screen_settle relative.
 PkScreen screen_modes(const Case& c, const std::vector<double>& support,
                       const std::vector<FlutterMode>& modes, const std::vector<PhaseResult>& phases,
-                      double damping_frequency_ratio, double width, bool interpolate)
+                      double damping_frequency_ratio, double width, bool interpolate,
+                      const ScreenCoefficients* given)
 {
     const double lam0 = c.iblade == 3 ? 1.0 : c.rfreq;
     const std::size_t n = modes.size();
@@ -419,7 +466,9 @@ PkScreen screen_modes(const Case& c, const std::vector<double>& support,
     }
     PkScreen out;
     ScreenCoefficients coefficients;
-    if (interpolate && c.iblade != 3 && phases.size() == static_cast<std::size_t>(c.nblade))
+    if (given)
+        coefficients = *given;
+    else if (interpolate && c.iblade != 3 && phases.size() == static_cast<std::size_t>(c.nblade))
         coefficients = screen_coefficients(c, modes, phases);
     out.smith_phases = coefficients.smith_phases;
     out.bound = coefficients.bound;
@@ -444,8 +493,12 @@ void make_frequency_consistent(const Case& c, const std::vector<double>& support
     const std::size_t n = modes.size();
     std::vector<std::size_t> follow(n);
     for (std::size_t j = 0; j < n; ++j) follow[j] = j;
+    ScreenCoefficients guide;
+    if (c.iblade != 3 && r.phases.size() == static_cast<std::size_t>(c.nblade))
+        guide = screen_coefficients(c, modes, r.phases);
     if (c.npk > 0 && static_cast<std::size_t>(c.npk) < n) {
-        const PkScreen screen = screen_modes(c, support, modes, r.phases, damping_frequency_ratio);
+        const PkScreen screen = screen_modes(c, support, modes, r.phases, damping_frequency_ratio,
+                                             pk_screen_width, true, &guide);
         std::stable_sort(follow.begin(), follow.end(), [&](std::size_t a, std::size_t b) {
             const cplx pa = screen.p[a], pb = screen.p[b];
             if (pa.imag() != pb.imag()) return pa.imag() < pb.imag();
@@ -457,7 +510,8 @@ void make_frequency_consistent(const Case& c, const std::vector<double>& support
     std::vector<FlutterMode> out;
     out.reserve(n);
     for (std::size_t j : follow) {
-        out.push_back(consistent_mode(c, support, modes[j], damping_frequency_ratio, &r.phases));
+        out.push_back(
+            consistent_mode(c, support, modes[j], damping_frequency_ratio, &r.phases, &guide));
         followed[j] = 1;
     }
     // The consistent modes first, sorted among themselves; the rest keep

@@ -51,10 +51,6 @@ struct PkScreen {
     int smith_phases = 0;  // coefficient sets computed for the interpolation
     double bound = 0.0;    // ScreenCoefficients::bound
 };
-PkScreen screen_modes(const Case& c, const std::vector<double>& support,
-                      const std::vector<FlutterMode>& modes, const std::vector<PhaseResult>& phases,
-                      double damping_frequency_ratio = 1.0, double width = pk_screen_width,
-                      bool interpolate = true);
 
 // The screen's coefficients (IBLADE 1, 2): phase r's Smith coefficients
 // (cfa, cma, cfq, cmq) as a series in the frequency ratio w = lam/lam0
@@ -79,6 +75,12 @@ std::vector<PhaseResult> screen_phases(const ScreenCoefficients& s,
                                        const std::vector<PhaseResult>& phases, double lam,
                                        double lam0);
 
+// The screen; given: these coefficients instead of screen_coefficients'.
+PkScreen screen_modes(const Case& c, const std::vector<double>& support,
+                      const std::vector<FlutterMode>& modes, const std::vector<PhaseResult>& phases,
+                      double damping_frequency_ratio = 1.0, double width = pk_screen_width,
+                      bool interpolate = true, const ScreenCoefficients* given = nullptr);
+
 // Makes NPK modes of r.eigen (the report form) frequency-consistent
 // (pk_iterations, rfreq_mode set): NPK = 0 every mode; else the NPK least
 // stable of the screen (screen_modes: each mode's damping near its own
@@ -99,6 +101,7 @@ void make_frequency_consistent(const Case& c, const std::vector<double>& support
 // are recomputed. Exposed for tests.
 FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
                             const FlutterMode& start, double damping_frequency_ratio = 1.0,
-                            const std::vector<PhaseResult>* reuse = nullptr);
+                            const std::vector<PhaseResult>* reuse = nullptr,
+                            const ScreenCoefficients* guide = nullptr);
 
 }  // namespace mistflut

@@ -221,6 +221,7 @@ MonteCarloResult monte_carlo(const Case& c, const CaseResult& base, int nthreads
             s.gamma = gamma;
             if (c.iblade == 3) s.gammam = modal_departures(c, gamma);
             CaseResult rs;
+            rs.phases = base.phases;  // the report form's coefficients (reuse, the screen's series)
             rs.eigen = flutter_input_eigen(s, base);
             make_frequency_consistent(s, base.support, rs);
             mc.samples[i] = least_stable(rs);
@@ -241,6 +242,7 @@ MonteCarloResult monte_carlo(const Case& c, const CaseResult& base, int nthreads
     std::fill(tuned.gammam.begin(), tuned.gammam.end(), 0.0);
     if (c.ipk == 1) {
         CaseResult rt;
+        rt.phases = base.phases;
         rt.eigen = flutter_input_eigen(tuned, base);
         make_frequency_consistent(tuned, base.support, rt);
         mc.tuned = least_stable(rt);
