@@ -199,3 +199,29 @@ TEST(PkScreen, MistunedTp125RanksTheSameModeFirst)
                 fast.p[j].real(), fast.p[j].imag(), exact.p[j].real(), exact.p[j].imag(),
                 fast.smith_phases);
 }
+
+// Expected: on the mistuned TP125 deck NPK = 1 follows the mode NPK = 0
+// finds least stable among all 38 consistent ones (ND -5, Im p -0.000757 at
+// lam 1.86048 with the deck's coefficients, NPK = 0's listing; 1e-5 and 1e-4
+// only identify it), by the same search from the same start with the same
+// series (so to 1e-12 relative, as PkMethod.AllModesAndLeastStableAgree);
+// only that one mode is consistent with NPK = 1.
+TEST(PkScreen, MistunedTp125LeastStableAsNpk0)
+{
+    const Case one = mistuned_tp125();
+    Case all = one;
+    all.npk = 0;
+    const CaseResult r1 = analyse_case(one), r0 = analyse_case(all);
+    const FlutterMode &m1 = r1.eigen.modes.front(), &m0 = r0.eigen.modes.front();
+    ASSERT_GT(m1.pk_iterations, 0);
+    for (const FlutterMode& m : r0.eigen.modes) EXPECT_GT(m.pk_iterations, 0);
+    EXPECT_EQ(m1.nd, m0.nd);
+    EXPECT_EQ(m0.nd, -5);
+    EXPECT_NEAR(m1.p.real(), m0.p.real(), 1e-12 * std::abs(m0.p));
+    EXPECT_NEAR(m1.p.imag(), m0.p.imag(), 1e-12 * std::abs(m0.p));
+    EXPECT_NEAR(m0.p.imag(), -0.000757, 1e-5);
+    EXPECT_NEAR(m0.rfreq_mode, 1.86048, 1e-4);
+    int consistent = 0;
+    for (const FlutterMode& m : r1.eigen.modes) consistent += m.pk_iterations > 0;
+    EXPECT_EQ(consistent, 1);
+}
