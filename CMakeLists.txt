@@ -62,8 +62,8 @@ target_link_libraries(mf_run PUBLIC mf_deck mf_smith mf_ring mf_flutter Threads:
 
 # One run of decks (run.hpp), its files and its progress line.
 target_sources(mf_run PRIVATE src/run.cpp src/files.cpp src/progress.cpp)
-# The held-speed (IPK = 1) forced response.
-target_sources(mf_run PRIVATE src/forced_pk.cpp)
+# The held-speed (IPK = 1) forced response, and the panel series it shares with the p-k screen.
+target_sources(mf_run PRIVATE src/forced_pk.cpp src/panel_series.cpp)
 
 # Parts split off the files above along their seams (listing sections, locus
 # pictures, value checks); the driver of each stays in its file.

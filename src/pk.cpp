@@ -155,14 +155,19 @@ FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
     const double lam0 = strips ? 1.0 : c.rfreq;
     for (int it = 1; it <= pk_max_iterations; ++it) {
         std::vector<char> fresh(c.nblade, 1);
-        for (std::size_t r = 0; skip && r < weight.size(); ++r) fresh[r] = weight[r] > pk_phase_floor;
+        for (std::size_t r = 0; skip && r < weight.size(); ++r)
+            fresh[r] = weight[r] > pk_phase_floor;
         std::vector<PhaseResult> guided;
         if (guide) {
             guided = screen_phases(*guide, *reuse, lam, lam0);
-            for (int r = 0; r < c.nblade; ++r) fresh[r] = fresh[r] && guide->phase[r].panels.empty();
+            for (int r = 0; r < c.nblade; ++r)
+                fresh[r] = fresh[r] && guide->phase[r].panels.empty();
         }
         const FlutterInput in = pk_input(c, support, lam, damping_frequency_ratio,
-                                         guide ? &guided : skip ? reuse : nullptr, fresh);
+                                         guide      ? &guided
+                                             : skip ? reuse
+                                                    : nullptr,
+                                         fresh);
         const FlutterResult res = eigen_of(in, assemble_z_pk(in, lam0));
         // First pass: among the modes of the start's nodal diameter, the one
         // most nearly consistent (its frequency nearest lam/lam0); the report
@@ -239,11 +244,10 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
             rf = PkRoot();
             rf.lam_prev = lam;
             by_frequency = false;
-        } catch (const NumericalFailure&) {
-        }
+        } catch (const NumericalFailure&) {}
     }
-    return follow_stage(c, support, start, damping_frequency_ratio, reuse, nullptr, lam, shape,
-                        rf, by_frequency);
+    return follow_stage(c, support, start, damping_frequency_ratio, reuse, nullptr, lam, shape, rf,
+                        by_frequency);
 }
 
 namespace {
@@ -341,7 +345,8 @@ ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterM
             }
             return std::vector<cplx>{le.cfa, le.cma, le.cfq, le.cmq};
         };
-        const TermLoads t = term_series(coefficients, inner, r, lo[r], hi[r], rule, 1, out.phase[r]);
+        const TermLoads t =
+            term_series(coefficients, inner, r, lo[r], hi[r], rule, 1, out.phase[r]);
         out.bound = std::max(out.bound, t.bound);
     }
     return out;
@@ -403,11 +408,13 @@ void screen_pass(const Case& c, const std::vector<double>& support,
         if (series)  // the interpolated phases are not recomputed
             for (int r = 0; r < c.nblade; ++r)
                 fresh[r] = coefficients.phase[r].panels.empty() && (!reuse || fresh[r]);
-        const std::vector<PhaseResult> at_lam = series
-            ? screen_phases(coefficients, phases, at, lam0)
-            : std::vector<PhaseResult>();
+        const std::vector<PhaseResult> at_lam =
+            series ? screen_phases(coefficients, phases, at, lam0) : std::vector<PhaseResult>();
         const FlutterInput in = pk_input(c, support, at, damping_frequency_ratio,
-                                         series ? &at_lam : reuse ? &phases : nullptr, fresh);
+                                         series      ? &at_lam
+                                             : reuse ? &phases
+                                                     : nullptr,
+                                         fresh);
         const std::vector<cplx> z = assemble_z_pk(in, lam0);
         ++passes;
         for (std::size_t k = g; k < e; ++k) {
@@ -473,8 +480,8 @@ PkScreen screen_modes(const Case& c, const std::vector<double>& support,
     out.smith_phases = coefficients.smith_phases;
     out.bound = coefficients.bound;
     for (int pass = 0; pass < pk_screen_passes && !order.empty(); ++pass)
-        screen_pass(c, support, modes, phases, coefficients, damping_frequency_ratio, width,
-                    order, t, out.passes);
+        screen_pass(c, support, modes, phases, coefficients, damping_frequency_ratio, width, order,
+                    t, out.passes);
     out.p.resize(n);
     for (std::size_t j = 0; j < n; ++j) out.p[j] = t[j].p;
     return out;

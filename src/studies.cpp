@@ -89,6 +89,19 @@ FlutterResult flutter_input_eigen(const Case& c, const CaseResult& base)
     return flutter_eigen(case_flutter_input(c, base, base.support, 1.0));
 }
 
+// IPK = 1: the report form of a sample of base's case (its phases base's, the
+// coefficients it shares: the follow reuses them and the screen's series
+// starts from them, as analyse_case of the sample's case) with its NPK modes
+// made consistent.
+CaseResult consistent_sample(const Case& s, const CaseResult& base)
+{
+    CaseResult r;
+    r.phases = base.phases;
+    r.eigen = flutter_input_eigen(s, base);
+    make_frequency_consistent(s, base.support, r);
+    return r;
+}
+
 // The statistics of the samples' least damping (MonteCarloResult).
 void summarise(MonteCarloResult& mc)
 {
@@ -220,11 +233,7 @@ MonteCarloResult monte_carlo(const Case& c, const CaseResult& base, int nthreads
             Case s = c;
             s.gamma = gamma;
             if (c.iblade == 3) s.gammam = modal_departures(c, gamma);
-            CaseResult rs;
-            rs.phases = base.phases;  // the report form's coefficients (reuse, the screen's series)
-            rs.eigen = flutter_input_eigen(s, base);
-            make_frequency_consistent(s, base.support, rs);
-            mc.samples[i] = least_stable(rs);
+            mc.samples[i] = least_stable(consistent_sample(s, base));
             progress_step("Monte Carlo samples", c.nmc);
             return;
         }
@@ -241,11 +250,7 @@ MonteCarloResult monte_carlo(const Case& c, const CaseResult& base, int nthreads
     std::fill(tuned.gamma.begin(), tuned.gamma.end(), 0.0);
     std::fill(tuned.gammam.begin(), tuned.gammam.end(), 0.0);
     if (c.ipk == 1) {
-        CaseResult rt;
-        rt.phases = base.phases;
-        rt.eigen = flutter_input_eigen(tuned, base);
-        make_frequency_consistent(tuned, base.support, rt);
-        mc.tuned = least_stable(rt);
+        mc.tuned = least_stable(consistent_sample(tuned, base));
         return mc;
     }
     const FlutterInput in = case_flutter_input(tuned, base, base.support, 1.0);

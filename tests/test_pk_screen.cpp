@@ -47,7 +47,8 @@ Case six_blade_case()
 
 Case mistuned_tp125()
 {
-    const std::string path = std::string(MF_SOURCE_DIR) + "/reference_cases/fig13_tp125_mistuned.nml";
+    const std::string path = std::string(MF_SOURCE_DIR) +
+        "/reference_cases/fig13_tp125_mistuned.nml";
     std::ifstream in(path);
     std::stringstream text;
     text << in.rdbuf();
@@ -142,9 +143,10 @@ TEST(PkScreen, InterpolatedCoefficientsAreSmithsAtTheScreensLam)
         worst = std::max(worst, err / big);
         EXPECT_LE(err, pk_screen_tolerance * big) << "lam " << s.rfreq;
     }
-    std::printf("  largest interpolation error at the screen's lam: %.2e of the largest "
-                "coefficient (bound %.0e)\n",
-                worst, pk_screen_tolerance);
+    std::printf(
+        "  largest interpolation error at the screen's lam: %.2e of the largest "
+        "coefficient (bound %.0e)\n",
+        worst, pk_screen_tolerance);
 }
 
 // Expected: the interpolated screen's estimates are those of the screen with
