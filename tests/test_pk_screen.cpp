@@ -7,6 +7,7 @@
 #include "deck.hpp"
 #include "forced_pk.hpp"
 #include "pk.hpp"
+#include "pk_test_cases.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,51 +20,33 @@ using namespace mistflut;
 
 namespace {
 
-// The nearly tuned six-blade row of tests/test_pk.cpp (TP125's cascade, six
-// blades, frequencies 1 + 1e-4 x (1, -1, 0.5, -0.3, 0.2, 0)): every phase is
-// present in all six modes, so all are interpolated.
-Case six_blade_case()
-{
-    Case c;
-    c.number = 1;
-    c.title = "SIX";
-    c.nblade = 6;
-    c.fref_hz = 1000.0;
-    c.iaero = 1;
-    c.soverc = 0.8134;
-    c.staggr_deg = 29.75;
-    c.mach = 0.795;
-    c.rfreq = 1.79;
-    c.eta = 0.44;
-    c.amu = 0.76;
-    const double x[6] = {1.0, -1.0, 0.5, -0.3, 0.2, 0.0};
-    for (double v : x) c.gamma.push_back(std::pow(1.0 + 1e-4 * v, 2) - 1.0);
-    c.dpi.assign(6, 0.0);
-    c.jrat.assign(6, 1.0);
-    c.ipk = 1;
-    c.npk = 1;
-    return c;
-}
-
-Case mistuned_tp125()
-{
-    const std::string path = std::string(MF_SOURCE_DIR) +
-        "/reference_cases/fig13_tp125_mistuned.nml";
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    Case c = read_deck(text.str(), path, 1).at(0);
-    c.ipk = 1;
-    c.npk = 1;
-    return c;
-}
-
 // The report form of an IPK = 1 case.
 CaseResult report_form(const Case& c)
 {
     Case r = c;
     r.ipk = 0;
     return analyse_case(r);
+}
+
+// The screen of a case's report form, interpolated (fast) and with exact
+// coefficients at every group's lam (exact), and the bound of an estimate's
+// difference: 4 (mu/lam0^2) |1 + p| pk_screen_tolerance 0.6 (see below).
+struct Screens {
+    CaseResult report;
+    PkScreen fast, exact;
+    double tol(const Case& c, cplx p) const
+    {
+        return 4.0 * c.amu / (c.rfreq * c.rfreq) * std::abs(1.0 + p) * pk_screen_tolerance * 0.6;
+    }
+};
+Screens screens(const Case& c)
+{
+    Screens s;
+    s.report = report_form(c);
+    const CaseResult& r = s.report;
+    s.fast = screen_modes(c, r.support, r.eigen.modes, r.phases);
+    s.exact = screen_modes(c, r.support, r.eigen.modes, r.phases, 1.0, pk_screen_width, false);
+    return s;
 }
 
 // The index the NPK = 1 ranking follows: least Im p, then least Re p.
@@ -121,7 +104,7 @@ TEST(PkScreenSeries, PlainAndBranchEndsReproduceTheirClosedForms)
 // should do better; the measured error is printed.
 TEST(PkScreen, InterpolatedCoefficientsAreSmithsAtTheScreensLam)
 {
-    const Case c = six_blade_case();
+    const Case c = six_blade_case(1);
     const CaseResult r = report_form(c);
     const ScreenCoefficients sc = screen_coefficients(c, r.eigen.modes, r.phases);
     const PkScreen screen = screen_modes(c, r.support, r.eigen.modes, r.phases);
@@ -159,20 +142,15 @@ TEST(PkScreen, InterpolatedCoefficientsAreSmithsAtTheScreensLam)
 // stable consistent one, tests/test_pk.cpp).
 TEST(PkScreen, InterpolatedEstimatesAreTheExactScreens)
 {
-    const Case c = six_blade_case();
-    const CaseResult r = report_form(c);
-    const PkScreen fast = screen_modes(c, r.support, r.eigen.modes, r.phases);
-    const PkScreen exact =
-        screen_modes(c, r.support, r.eigen.modes, r.phases, 1.0, pk_screen_width, false);
-    EXPECT_EQ(exact.smith_phases, 0);
-    const double q = c.amu / (c.rfreq * c.rfreq);
-    for (std::size_t j = 0; j < fast.p.size(); ++j) {
-        const double tol = 4.0 * q * std::abs(1.0 + exact.p[j]) * pk_screen_tolerance * 0.6;
-        EXPECT_NEAR(fast.p[j].real(), exact.p[j].real(), tol) << "mode " << j;
-        EXPECT_NEAR(fast.p[j].imag(), exact.p[j].imag(), tol) << "mode " << j;
+    const Case c = six_blade_case(1);
+    const Screens s = screens(c);
+    EXPECT_EQ(s.exact.smith_phases, 0);
+    for (std::size_t j = 0; j < s.fast.p.size(); ++j) {
+        EXPECT_NEAR(s.fast.p[j].real(), s.exact.p[j].real(), s.tol(c, s.exact.p[j])) << j;
+        EXPECT_NEAR(s.fast.p[j].imag(), s.exact.p[j].imag(), s.tol(c, s.exact.p[j])) << j;
     }
-    EXPECT_EQ(least_stable(fast.p), least_stable(exact.p));
-    EXPECT_EQ(r.eigen.modes[least_stable(fast.p)].nd, -1);
+    EXPECT_EQ(least_stable(s.fast.p), least_stable(s.exact.p));
+    EXPECT_EQ(s.report.eigen.modes[least_stable(s.fast.p)].nd, -1);
 }
 
 // Expected: on the report's mistuned TP125 deck (fig13_tp125_mistuned, 38
@@ -184,22 +162,17 @@ TEST(PkScreen, InterpolatedEstimatesAreTheExactScreens)
 // than 10 per phase.
 TEST(PkScreen, MistunedTp125RanksTheSameModeFirst)
 {
-    const Case c = mistuned_tp125();
-    const CaseResult r = report_form(c);
-    const PkScreen fast = screen_modes(c, r.support, r.eigen.modes, r.phases);
-    const PkScreen exact =
-        screen_modes(c, r.support, r.eigen.modes, r.phases, 1.0, pk_screen_width, false);
-    const std::size_t j = least_stable(fast.p);
-    EXPECT_EQ(j, least_stable(exact.p));
-    EXPECT_EQ(r.eigen.modes[j].nd, -5);
-    const double q = c.amu / (c.rfreq * c.rfreq);
-    const double tol = 4.0 * q * std::abs(1.0 + exact.p[j]) * pk_screen_tolerance * 0.6;
-    EXPECT_NEAR(fast.p[j].real(), exact.p[j].real(), tol);
-    EXPECT_NEAR(fast.p[j].imag(), exact.p[j].imag(), tol);
-    EXPECT_LT(fast.smith_phases, 10 * c.nblade);
+    const Case c = reference_pk_case("fig13_tp125_mistuned.nml", 1, 1);
+    const Screens s = screens(c);
+    const std::size_t j = least_stable(s.fast.p);
+    EXPECT_EQ(j, least_stable(s.exact.p));
+    EXPECT_EQ(s.report.eigen.modes[j].nd, -5);
+    EXPECT_NEAR(s.fast.p[j].real(), s.exact.p[j].real(), s.tol(c, s.exact.p[j]));
+    EXPECT_NEAR(s.fast.p[j].imag(), s.exact.p[j].imag(), s.tol(c, s.exact.p[j]));
+    EXPECT_LT(s.fast.smith_phases, 10 * c.nblade);
     std::printf("  ND -5: interpolated %.6f%+.6fi, exact %.6f%+.6fi, %d coefficient sets\n",
-                fast.p[j].real(), fast.p[j].imag(), exact.p[j].real(), exact.p[j].imag(),
-                fast.smith_phases);
+                s.fast.p[j].real(), s.fast.p[j].imag(), s.exact.p[j].real(), s.exact.p[j].imag(),
+                s.fast.smith_phases);
 }
 
 // Expected: on the mistuned TP125 deck NPK = 1 follows the mode NPK = 0
@@ -210,7 +183,7 @@ TEST(PkScreen, MistunedTp125RanksTheSameModeFirst)
 // only that one mode is consistent with NPK = 1.
 TEST(PkScreen, MistunedTp125LeastStableAsNpk0)
 {
-    const Case one = mistuned_tp125();
+    const Case one = reference_pk_case("fig13_tp125_mistuned.nml", 1, 1);
     Case all = one;
     all.npk = 0;
     const CaseResult r1 = analyse_case(one), r0 = analyse_case(all);
