@@ -24,135 +24,30 @@ constexpr int anchors = 7;  // frozen-load decompositions of held_speed_poles
 constexpr double consistent_pole_tolerance = 1e-10;
 constexpr int consistent_pole_steps = 60;
 
-// Lobatto node i of n intervals, x = cos(pi i / n), on the panel [lo, hi]
-// through Omega = lo + (hi - lo) sin^2(pi s / 2), s = (1 + x)/2: a square-root
-// branch point at either end (an acoustic resonance crossing) becomes
-// analytic in s.
-double lobatto(double lo, double hi, int i, int n)
-{
-    const double sn = std::sin(0.25 * pi * (1.0 + std::cos(pi * i / n)));
-    return lo + (hi - lo) * sn * sn;
-}
-
-// The Chebyshev coefficients of the values f[i] at the n + 1 Lobatto nodes:
-// a_j = (2/n) sum'' f_i cos(pi i j / n), a_0 and a_n halved.
-ChebyshevSeries lobatto_series(double lo, double hi, const std::vector<std::vector<cplx>>& f)
-{
-    const int n = static_cast<int>(f.size()) - 1;
-    const std::size_t size = f[0].size();
-    ChebyshevSeries s;
-    s.lo = lo;
-    s.hi = hi;
-    s.coef.assign(n + 1, std::vector<cplx>(size, cplx(0.0, 0.0)));
-    for (int j = 0; j <= n; ++j) {
-        for (int i = 0; i <= n; ++i) {
-            const double w = (i == 0 || i == n ? 0.5 : 1.0) * std::cos(pi * i * j / n) * 2.0 / n;
-            for (std::size_t e = 0; e < size; ++e) s.coef[j][e] += w * f[i][e];
-        }
-        if (j == 0 || j == n)
-            for (cplx& v : s.coef[j]) v *= 0.5;
-    }
-    return s;
-}
-
-double largest(const std::vector<std::vector<cplx>>& f)
-{
-    double big = 0.0;
-    for (const std::vector<cplx>& v : f)
-        for (const cplx& x : v) big = std::max(big, std::abs(x));
-    return big;
-}
-
-// Row-major D x D product a b.
-std::vector<cplx> product(std::size_t d, const std::vector<cplx>& a, const std::vector<cplx>& b)
-{
-    std::vector<cplx> p(d * d, cplx(0.0, 0.0));
-    for (std::size_t i = 0; i < d; ++i)
-        for (std::size_t k = 0; k < d; ++k) {
-            const cplx x = a[i * d + k];
-            if (x == cplx(0.0, 0.0)) continue;
-            for (std::size_t j = 0; j < d; ++j) p[i * d + j] += x * b[k * d + j];
-        }
-    return p;
-}
-
-// Adds panel s's value at omega (and its slope) to value (and slope); an empty
-// value is taken as zeros.
-void add_panel(const ChebyshevSeries& s, double omega, std::vector<cplx>& value,
-               std::vector<cplx>* slope)
-{
-    const std::size_t n = s.coef.size(), size = s.coef[0].size();
-    const double width = s.hi - s.lo;
-    const double q = std::min(1.0, std::max(0.0, (omega - s.lo) / width));
-    const double sv = 2.0 / pi * std::asin(std::sqrt(q)), x = 2.0 * sv - 1.0;
-    const double domega_dx = 0.25 * pi * width * std::sin(pi * sv);  // 0 at a panel's end
-    // T_j(x) and T_j'(x) = j U_{j-1}(x) by their recurrences.
-    std::vector<double> t(n), dt(n, 0.0), u(n + 1);
-    t[0] = 1.0;
-    u[0] = 1.0;
-    if (n > 1) t[1] = x;
-    u[1] = 2.0 * x;
-    for (std::size_t j = 2; j < n; ++j) t[j] = 2.0 * x * t[j - 1] - t[j - 2];
-    for (std::size_t j = 2; j <= n; ++j) u[j] = 2.0 * x * u[j - 1] - u[j - 2];
-    if (domega_dx > 0.0)
-        for (std::size_t j = 1; j < n; ++j) dt[j] = static_cast<double>(j) * u[j - 1] / domega_dx;
-    if (value.empty()) value.assign(size, cplx(0.0, 0.0));
-    if (slope && slope->empty()) slope->assign(size, cplx(0.0, 0.0));
-    for (std::size_t j = 0; j < n; ++j)
-        for (std::size_t e = 0; e < size; ++e) {
-            value[e] += t[j] * s.coef[j][e];
-            if (slope) (*slope)[e] += dt[j] * s.coef[j][e];
-        }
-}
-
-}  // namespace
-
-void series_at(const PiecewiseSeries& p, double omega, std::vector<cplx>& value,
-               std::vector<cplx>* slope)
-{
-    value.clear();
-    if (slope) slope->clear();
-    for (std::size_t first = 0, end = 0; first < p.panels.size(); first = end) {
-        end = first + 1;  // the term's panels are [first, end)
-        while (end < p.panels.size() && p.panels[end].term == p.panels[first].term) ++end;
-        std::size_t at = first;
-        while (at + 1 < end && omega > p.panels[at].hi) ++at;
-        add_panel(p.panels[at], omega, value, slope);
-    }
-}
-
-PiecewiseSeries series_times(const std::vector<cplx>& m, const PiecewiseSeries& s)
-{
-    if (m.empty()) return s;
-    PiecewiseSeries out = s;
-    const std::size_t d =
-        static_cast<std::size_t>(std::llround(std::sqrt(static_cast<double>(m.size()))));
-    for (ChebyshevSeries& panel : out.panels)
-        for (std::vector<cplx>& c : panel.coef) c = product(d, m, c);
-    return out;
-}
-
-namespace {
-
 // The crossings in (lo, hi) of the cascades (functions of the frequency ratio)
-// of an N-blade row, ascending, those closer than 1e-9 relative one.
-std::vector<double> crossings_of(const std::vector<std::function<Cascade(double)>>& cascades,
-                                 int nblade, double lo, double hi)
+// of an N-blade row, each with its phase r: a sign change of beta+- - beta_r
+// on a grid of 400 intervals (the resonance once per grid point), located by
+// bisection to 1e-15 relative; unsorted.
+std::vector<std::pair<double, int>> phase_crossings_of(
+    const std::vector<std::function<Cascade(double)>>& cascades, int nblade, double lo, double hi)
 {
-    std::vector<double> out;
+    std::vector<std::pair<double, int>> out;
     const int grid = 400;
-    for (const auto& cascade : cascades)
+    for (const auto& cascade : cascades) {
+        std::vector<Resonance> at(grid + 1);
+        for (int i = 0; i <= grid; ++i)
+            at[i] = acoustic_resonance(cascade(i == 0 ? lo : lo + (hi - lo) * i / grid));
         for (int branch = 0; branch < 2; ++branch)
             for (int r = 1; r <= nblade; ++r) {
                 const double beta = 2.0 * pi * r / nblade;
-                auto miss = [&](double w) {
-                    const Resonance res = acoustic_resonance(cascade(w));
+                auto miss_of = [&](const Resonance& res) {
                     return std::remainder((branch == 0 ? res.beta_plus : res.beta_minus) - beta,
                                           2.0 * pi);
                 };
-                double a = lo, fa = miss(a);
+                auto miss = [&](double w) { return miss_of(acoustic_resonance(cascade(w))); };
+                double a = lo, fa = miss_of(at[0]);
                 for (int i = 1; i <= grid; ++i) {
-                    double b = lo + (hi - lo) * i / grid, fb = miss(b);
+                    double b = lo + (hi - lo) * i / grid, fb = miss_of(at[i]);
                     const double next = b, fnext = fb;
                     if ((fa < 0.0) != (fb < 0.0) && std::fabs(fa) < 0.5 * pi &&
                         std::fabs(fb) < 0.5 * pi) {
@@ -165,19 +60,45 @@ std::vector<double> crossings_of(const std::vector<std::function<Cascade(double)
                                 b = m;
                             }
                         }
-                        out.push_back(0.5 * (a + b));
+                        out.emplace_back(0.5 * (a + b), r);
                     }
                     a = next;
                     fa = fnext;
                 }
             }
+    }
+    return out;
+}
+
+// The crossings in (lo, hi), ascending, those closer than 1e-9 relative one.
+std::vector<double> kept_crossings(std::vector<double> out, double lo, double hi)
+{
     std::sort(out.begin(), out.end());
-    std::vector<double> kept;  // crossings closer than 1e-9 relative are one
+    std::vector<double> kept;
     for (double w : out)
         if (w > lo * (1.0 + 1e-9) && w < hi * (1.0 - 1e-9) &&
             (kept.empty() || w - kept.back() > 1e-9 * w))
             kept.push_back(w);
     return kept;
+}
+
+// Every phase's crossings together (phase_crossings_of, kept_crossings).
+std::vector<double> crossings_of(const std::vector<std::function<Cascade(double)>>& cascades,
+                                 int nblade, double lo, double hi)
+{
+    std::vector<double> out;
+    for (const auto& x : phase_crossings_of(cascades, nblade, lo, hi)) out.push_back(x.first);
+    return kept_crossings(out, lo, hi);
+}
+
+// The cascade of a case (IBLADE 1, 2) at frequency ratio w.
+std::function<Cascade(double)> case_cascade_at(const Case& c)
+{
+    return [&c](double w) {
+        Case s = c;
+        s.rfreq = w * c.rfreq;
+        return case_cascade(s);
+    };
 }
 
 }  // namespace
@@ -189,11 +110,7 @@ std::vector<double> resonance_crossings(const Case& c, double lo, double hi)
         for (int j = 0; j < c.nstrip; ++j)
             cascades.push_back([&c, j](double w) { return strip_cascade(c, j, w); });
     } else {
-        cascades.push_back([&c](double w) {
-            Case s = c;
-            s.rfreq = w * c.rfreq;
-            return case_cascade(s);
-        });
+        cascades.push_back(case_cascade_at(c));
     }
     return crossings_of(cascades, c.nblade, lo, hi);
 }
@@ -203,6 +120,14 @@ std::vector<double> strip_resonance_crossings(const Case& c, int j, double lo, d
     return crossings_of({[&c, j](double w) { return strip_cascade(c, j, w); }}, c.nblade, lo, hi);
 }
 
+std::vector<std::vector<double>> phase_resonance_crossings(const Case& c, double lo, double hi)
+{
+    std::vector<std::vector<double>> by_phase(c.nblade);
+    for (const auto& x : phase_crossings_of({case_cascade_at(c)}, c.nblade, lo, hi))
+        by_phase[x.second - 1].push_back(x.first);
+    for (std::vector<double>& w : by_phase) w = kept_crossings(w, lo, hi);
+    return by_phase;
+}
 namespace {
 
 // scale (assemble_z(in) - the same without loads) with abar = I: the loads.
@@ -257,67 +182,6 @@ std::vector<cplx> strip_held_speed_loads(const Case& c, int j, double omega)
 
 namespace {
 
-using LoadsAt = std::function<std::vector<cplx>(double)>;
-
-// Level n (n + 1 nodes) checked at the n midpoints in angle, which are level
-// 2n's new nodes: the error of level n there relative to the largest entry
-// is the panel's bound, and the series kept is level 2n's (all nodes).
-ChebyshevSeries panel_series(const LoadsAt& loads, double lo, double hi, int nthreads,
-                             TermLoads& out)
-{
-    int n = 4;
-    std::vector<std::vector<cplx>> f(n + 1);
-    parallel_for(n + 1, nthreads, [&](int i) { f[i] = loads(lobatto(lo, hi, i, n)); });
-    double err = 0.0, big = 0.0;
-    for (;;) {
-        const ChebyshevSeries level = lobatto_series(lo, hi, f);
-        std::vector<std::vector<cplx>> fine(2 * n + 1);
-        for (int i = 0; i <= n; ++i) fine[2 * i] = f[i];
-        parallel_for(n, nthreads,
-                     [&](int i) { fine[2 * i + 1] = loads(lobatto(lo, hi, 2 * i + 1, 2 * n)); });
-        big = std::max(largest(fine), 1e-300);
-        err = 0.0;
-        PiecewiseSeries one;
-        one.panels.push_back(level);
-        std::vector<cplx> v;
-        for (int i = 0; i < n; ++i) {
-            series_at(one, lobatto(lo, hi, 2 * i + 1, 2 * n), v);
-            for (std::size_t e = 0; e < v.size(); ++e)
-                err = std::max(err, std::abs(v[e] - fine[2 * i + 1][e]) / big);
-        }
-        f.swap(fine);
-        n *= 2;
-        if (err <= held_speed_tolerance || n >= held_speed_max_intervals) break;
-    }
-    for (const std::vector<cplx>& v : f)
-        for (const cplx& x : v)
-            if (!std::isfinite(x.real()) || !std::isfinite(x.imag()))
-                throw NumericalFailure("IPK = 1 forced response: a load is not finite");
-    out.bound = std::max(out.bound, err);
-    out.error = std::max(out.error, err * big);
-    for (int i = n; i >= 0; --i)
-        if (out.nodes.empty() || lobatto(lo, hi, i, n) > out.nodes.back())
-            out.nodes.push_back(lobatto(lo, hi, i, n));
-    return lobatto_series(lo, hi, f);
-}
-
-// One term on [lo, hi]: its panels (between its crossings) appended to aload.
-TermLoads term_series(const LoadsAt& loads, std::vector<double> crossings, int term, double lo,
-                      double hi, int nthreads, PiecewiseSeries& aload)
-{
-    TermLoads out;
-    out.crossings = std::move(crossings);
-    std::vector<double> ends{lo};
-    ends.insert(ends.end(), out.crossings.begin(), out.crossings.end());
-    ends.push_back(hi);
-    for (std::size_t p = 0; p + 1 < ends.size(); ++p) {
-        aload.panels.push_back(panel_series(loads, ends[p], ends[p + 1], nthreads, out));
-        aload.panels.back().term = term;
-    }
-    out.converged = out.bound <= held_speed_tolerance;
-    return out;
-}
-
 // a and b merged, ascending, equal values once.
 std::vector<double> merged(std::vector<double> a, const std::vector<double>& b)
 {
@@ -351,13 +215,14 @@ FrequencyLoads interpolate_loads(const Case& c, double lo, double hi, int nthrea
     FrequencyLoads out;
     if (c.iblade == 3) {
         for (int j = 0; j < c.nstrip; ++j)
-            out.terms.push_back(term_series(
-                [&c, j](double w) { return strip_held_speed_loads(c, j, w); },
-                strip_resonance_crossings(c, j, lo, hi), j, lo, hi, nthreads, out.aload));
+            out.terms.push_back(
+                term_series([&c, j](double w) { return strip_held_speed_loads(c, j, w); },
+                            strip_resonance_crossings(c, j, lo, hi), j, lo, hi, SeriesRule(),
+                            nthreads, out.aload));
     } else {
         out.terms.push_back(term_series([&c](double w) { return held_speed_loads(c, w); },
-                                        resonance_crossings(c, lo, hi), 0, lo, hi, nthreads,
-                                        out.aload));
+                                        resonance_crossings(c, lo, hi), 0, lo, hi, SeriesRule(),
+                                        nthreads, out.aload));
     }
     for (const TermLoads& t : out.terms) {
         out.nodes = merged(out.nodes, t.nodes);

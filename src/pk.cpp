@@ -3,6 +3,7 @@
 
 #include "failure.hpp"
 #include "fixed_point.hpp"
+#include "forced_pk.hpp"
 #include "lapack.hpp"
 #include "strips.hpp"
 
@@ -77,26 +78,37 @@ bool can_reuse(const Case& c, const FlutterMode& m, const std::vector<PhaseResul
 // largest 1) is at most pk_phase_floor keeps its coefficients at lam0: it
 // moves the followed eigenvalue by about |u_r| times its change, far below
 // the tolerance (in a tuned row every phase but the mode's own).
-FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
-                            const FlutterMode& start, double damping_frequency_ratio,
-                            const std::vector<PhaseResult>* reuse)
+namespace {
+
+// One stage of consistent_mode: passes from lam (the search rf so far, the
+// shape to match; by_frequency: the first pass matches by frequency within
+// the start's nodal diameter instead) until lam settles to pk_tolerance;
+// returns the mode with pk_iterations the passes. With guide, the phases
+// having a series take its coefficients at lam (no coefficient computed).
+FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
+                         const FlutterMode& start, double damping_frequency_ratio,
+                         const std::vector<PhaseResult>* reuse, const ScreenCoefficients* guide,
+                         double& lam, std::vector<cplx>& shape, PkRoot& rf, bool by_frequency)
 {
-    // IBLADE = 3: lam is the frequency ratio w/w0 of every strip's
-    // coefficients (lam_j = ratio lam_j0), lam0 = 1 (docs/theory.md §8.2).
     const bool strips = c.iblade == 3;
     const bool skip = can_reuse(c, start, reuse);
     std::vector<double> weight = start.harmonics;
     const double lam0 = strips ? 1.0 : c.rfreq;
-    std::vector<cplx> shape = start.shape;
-    double lam = lam0 * std::sqrt(1.0 + start.p).real();
-    PkRoot rf;
-    rf.lam_prev = lam0;
-    rf.f_prev = lam - lam0;
     for (int it = 1; it <= pk_max_iterations; ++it) {
-        std::vector<char> fresh(weight.size());
-        for (std::size_t r = 0; r < weight.size(); ++r) fresh[r] = weight[r] > pk_phase_floor;
-        const FlutterInput in =
-            pk_input(c, support, lam, damping_frequency_ratio, skip ? reuse : nullptr, fresh);
+        std::vector<char> fresh(c.nblade, 1);
+        for (std::size_t r = 0; skip && r < weight.size(); ++r)
+            fresh[r] = weight[r] > pk_phase_floor;
+        std::vector<PhaseResult> guided;
+        if (guide) {
+            guided = screen_phases(*guide, *reuse, lam, lam0);
+            for (int r = 0; r < c.nblade; ++r)
+                fresh[r] = fresh[r] && guide->phase[r].panels.empty();
+        }
+        const FlutterInput in = pk_input(c, support, lam, damping_frequency_ratio,
+                                         guide      ? &guided
+                                             : skip ? reuse
+                                                    : nullptr,
+                                         fresh);
         const FlutterResult res = eigen_of(in, assemble_z_pk(in, lam0));
         // First pass: among the modes of the start's nodal diameter, the one
         // most nearly consistent (its frequency nearest lam/lam0); the report
@@ -109,7 +121,7 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
         for (std::size_t j = 0; j < res.modes.size(); ++j) {
             const FlutterMode& x = res.modes[j];
             double score = shape_overlap(shape, x.shape);
-            if (it == 1) {
+            if (it == 1 && by_frequency) {
                 if (any_nd && x.nd != start.nd) continue;
                 score = -std::fabs(std::sqrt(1.0 + x.p).real() - lam / lam0);
             }
@@ -137,6 +149,46 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
     msg << "IPK = 1: the mode starting at p = " << start.p << " did not settle to " << pk_tolerance
         << " in " << pk_max_iterations << " iterations (last lam " << lam << ")";
     throw NumericalFailure(msg.str());
+}
+
+}  // namespace
+
+FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
+                            const FlutterMode& start, double damping_frequency_ratio,
+                            const std::vector<PhaseResult>* reuse, const ScreenCoefficients* guide)
+{
+    // IBLADE = 3: lam is the frequency ratio w/w0 of every strip's
+    // coefficients (lam_j = ratio lam_j0), lam0 = 1 (docs/theory.md §8.2).
+    const double lam0 = c.iblade == 3 ? 1.0 : c.rfreq;
+    std::vector<cplx> shape = start.shape;
+    double lam = lam0 * std::sqrt(1.0 + start.p).real();
+    PkRoot rf;
+    rf.lam_prev = lam0;
+    rf.f_prev = lam - lam0;
+    bool by_frequency = true;
+    bool guided = false;
+    if (guide && c.iblade != 3 && reuse && reuse->size() == static_cast<std::size_t>(c.nblade))
+        for (const PiecewiseSeries& s : guide->phase) guided = guided || !s.panels.empty();
+    if (guided) {
+        // The same search on the interpolated coefficients first; the exact
+        // one then starts at its end (no earlier point: a fixed-point step
+        // first) and matches by shape. If it fails, the exact search from the
+        // report form as without a guide.
+        double lg = lam;
+        std::vector<cplx> sg = shape;
+        PkRoot rg = rf;
+        try {
+            follow_stage(c, support, start, damping_frequency_ratio, reuse, guide, lg, sg, rg,
+                         true);
+            lam = lg;
+            shape = sg;
+            rf = PkRoot();
+            rf.lam_prev = lam;
+            by_frequency = false;
+        } catch (const NumericalFailure&) {}
+    }
+    return follow_stage(c, support, start, damping_frequency_ratio, reuse, nullptr, lam, shape, rf,
+                        by_frequency);
 }
 
 namespace {
@@ -182,6 +234,76 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y
     }
 }
 
+}  // namespace
+
+ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterMode>& modes,
+                                       const std::vector<PhaseResult>& phases)
+{
+    const double lam0 = c.rfreq;
+    std::vector<double> lo(c.nblade, 1.0), hi(c.nblade, 1.0);  // in w
+    std::vector<int> present(c.nblade, 0);
+    for (const FlutterMode& m : modes) {
+        const double w = std::sqrt(1.0 + m.p).real();
+        for (int r = 0; r < c.nblade; ++r)
+            if (!can_reuse(c, m, &phases) || m.harmonics[r] > pk_phase_floor) {
+                lo[r] = std::min(lo[r], w);
+                hi[r] = std::max(hi[r], w);
+                ++present[r];
+            }
+    }
+    ScreenCoefficients out;
+    out.phase.resize(c.nblade);
+    const std::vector<std::vector<double>> crossings = phase_resonance_crossings(
+        c, (1.0 - pk_screen_margin) * *std::min_element(lo.begin(), lo.end()),
+        (1.0 + pk_screen_margin) * *std::max_element(hi.begin(), hi.end()));
+    SeriesRule rule;
+    rule.start = pk_screen_start;
+    rule.tolerance = pk_screen_tolerance;
+    rule.max_intervals = pk_screen_max_intervals;
+    rule.branch_band_ends = false;
+    for (int r = 0; r < c.nblade; ++r) {
+        if (present[r] <= pk_screen_exact_modes || !(hi[r] > lo[r])) continue;
+        const double width = hi[r] - lo[r];
+        if (lo[r] < 1.0) lo[r] -= pk_screen_margin * width;
+        if (hi[r] > 1.0) hi[r] += pk_screen_margin * width;
+        std::vector<double> inner;
+        for (double w : crossings[r])
+            if (w > lo[r] * (1.0 + 1e-9) && w < hi[r] * (1.0 - 1e-9)) inner.push_back(w);
+        auto coefficients = [&](double w) {
+            LeCoefficients le = phases[r].smith.c;
+            if (w != 1.0) {
+                Case s = c;
+                s.rfreq = w * lam0;
+                std::vector<char> fresh(c.nblade, 0);
+                fresh[r] = 1;
+                le = case_phases(s, phases, fresh)[r].smith.c;
+                ++out.smith_phases;
+            }
+            return std::vector<cplx>{le.cfa, le.cma, le.cfq, le.cmq};
+        };
+        const TermLoads t =
+            term_series(coefficients, inner, r, lo[r], hi[r], rule, 1, out.phase[r]);
+        out.bound = std::max(out.bound, t.bound);
+    }
+    return out;
+}
+
+std::vector<PhaseResult> screen_phases(const ScreenCoefficients& s,
+                                       const std::vector<PhaseResult>& phases, double lam,
+                                       double lam0)
+{
+    std::vector<PhaseResult> out = phases;
+    std::vector<cplx> v;
+    for (std::size_t r = 0; r < out.size(); ++r) {
+        if (s.phase[r].panels.empty()) continue;
+        series_at(s.phase[r], lam / lam0, v);
+        out[r].smith.c = LeCoefficients{v[0], v[1], v[2], v[3]};
+    }
+    return out;
+}
+
+namespace {
+
 // A mode in the screen: its next lam, its vector, its secant search (the
 // last evaluation, for the group correction), its estimate of p.
 struct ScreenTrack {
@@ -199,8 +321,9 @@ struct ScreenTrack {
 // pk_screen_settle, closed.
 void screen_pass(const Case& c, const std::vector<double>& support,
                  const std::vector<FlutterMode>& modes, const std::vector<PhaseResult>& phases,
-                 double damping_frequency_ratio, double width, std::vector<std::size_t>& order,
-                 std::vector<ScreenTrack>& t, int& passes)
+                 const ScreenCoefficients& coefficients, double damping_frequency_ratio,
+                 double width, std::vector<std::size_t>& order, std::vector<ScreenTrack>& t,
+                 int& passes)
 {
     const double lam0 = c.iblade == 3 ? 1.0 : c.rfreq;
     std::stable_sort(order.begin(), order.end(),
@@ -217,8 +340,17 @@ void screen_pass(const Case& c, const std::vector<double>& support,
                 fresh[r] = fresh[r] || m.harmonics[r] > pk_phase_floor;
         }
         const double at = 0.5 * (t[order[g]].lam + t[order[e - 1]].lam);
-        const FlutterInput in =
-            pk_input(c, support, at, damping_frequency_ratio, reuse ? &phases : nullptr, fresh);
+        const bool series = !coefficients.phase.empty();
+        if (series)  // the interpolated phases are not recomputed
+            for (int r = 0; r < c.nblade; ++r)
+                fresh[r] = coefficients.phase[r].panels.empty() && (!reuse || fresh[r]);
+        const std::vector<PhaseResult> at_lam =
+            series ? screen_phases(coefficients, phases, at, lam0) : std::vector<PhaseResult>();
+        const FlutterInput in = pk_input(c, support, at, damping_frequency_ratio,
+                                         series      ? &at_lam
+                                             : reuse ? &phases
+                                                     : nullptr,
+                                         fresh);
         const std::vector<cplx> z = assemble_z_pk(in, lam0);
         ++passes;
         for (std::size_t k = g; k < e; ++k) {
@@ -256,7 +388,8 @@ void screen_pass(const Case& c, const std::vector<double>& support,
 //      pk_screen_settle relative.
 PkScreen screen_modes(const Case& c, const std::vector<double>& support,
                       const std::vector<FlutterMode>& modes, const std::vector<PhaseResult>& phases,
-                      double damping_frequency_ratio, double width)
+                      double damping_frequency_ratio, double width, bool interpolate,
+                      const ScreenCoefficients* given)
 {
     const double lam0 = c.iblade == 3 ? 1.0 : c.rfreq;
     const std::size_t n = modes.size();
@@ -275,9 +408,16 @@ PkScreen screen_modes(const Case& c, const std::vector<double>& support,
         order[j] = j;
     }
     PkScreen out;
+    ScreenCoefficients coefficients;
+    if (given)
+        coefficients = *given;
+    else if (interpolate && c.iblade != 3 && phases.size() == static_cast<std::size_t>(c.nblade))
+        coefficients = screen_coefficients(c, modes, phases);
+    out.smith_phases = coefficients.smith_phases;
+    out.bound = coefficients.bound;
     for (int pass = 0; pass < pk_screen_passes && !order.empty(); ++pass)
-        screen_pass(c, support, modes, phases, damping_frequency_ratio, width, order, t,
-                    out.passes);
+        screen_pass(c, support, modes, phases, coefficients, damping_frequency_ratio, width, order,
+                    t, out.passes);
     out.p.resize(n);
     for (std::size_t j = 0; j < n; ++j) out.p[j] = t[j].p;
     return out;
@@ -296,8 +436,12 @@ void make_frequency_consistent(const Case& c, const std::vector<double>& support
     const std::size_t n = modes.size();
     std::vector<std::size_t> follow(n);
     for (std::size_t j = 0; j < n; ++j) follow[j] = j;
+    ScreenCoefficients guide;
+    if (c.iblade != 3 && r.phases.size() == static_cast<std::size_t>(c.nblade))
+        guide = screen_coefficients(c, modes, r.phases);
     if (c.npk > 0 && static_cast<std::size_t>(c.npk) < n) {
-        const PkScreen screen = screen_modes(c, support, modes, r.phases, damping_frequency_ratio);
+        const PkScreen screen = screen_modes(c, support, modes, r.phases, damping_frequency_ratio,
+                                             pk_screen_width, true, &guide);
         std::stable_sort(follow.begin(), follow.end(), [&](std::size_t a, std::size_t b) {
             const cplx pa = screen.p[a], pb = screen.p[b];
             if (pa.imag() != pb.imag()) return pa.imag() < pb.imag();
@@ -309,7 +453,8 @@ void make_frequency_consistent(const Case& c, const std::vector<double>& support
     std::vector<FlutterMode> out;
     out.reserve(n);
     for (std::size_t j : follow) {
-        out.push_back(consistent_mode(c, support, modes[j], damping_frequency_ratio, &r.phases));
+        out.push_back(
+            consistent_mode(c, support, modes[j], damping_frequency_ratio, &r.phases, &guide));
         followed[j] = 1;
     }
     // The consistent modes first, sorted among themselves; the rest keep

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "analysis.hpp"
+#include "forced_pk.hpp"
 
 namespace mistflut {
 
@@ -29,16 +30,56 @@ constexpr int pk_screen_passes = 10;
 constexpr double pk_screen_width = 3e-3;
 constexpr double pk_screen_residual = 1e-12;
 constexpr int pk_screen_steps = 8;
+// The screen's coefficients (IBLADE 1, 2; screen_modes): the Smith
+// coefficients of a phase present in more than pk_screen_exact_modes modes
+// interpolated in lam (term_series: pk_screen_start Lobatto intervals a panel
+// first, doubled until the error at the next level's nodes is at most
+// pk_screen_tolerance of the panel's largest coefficient, at most
+// pk_screen_max_intervals), the range widened by pk_screen_margin of its width.
+constexpr int pk_screen_exact_modes = 2;
+constexpr int pk_screen_start = 1;
+constexpr double pk_screen_tolerance = 1e-2;
+constexpr int pk_screen_max_intervals = 16;
+constexpr double pk_screen_margin = 0.1;
 
 // The screen (docs/theory.md §8.1): every report-form mode's eigenvalue near
-// its own frequency.
+// its own frequency; interpolate false: every phase computed exactly at each
+// group's lam (the check of the interpolation).
 struct PkScreen {
-    std::vector<cplx> p;  // p[j]: report-form mode j's estimate
-    int passes = 0;       // matrices assembled (groups, over all passes)
+    std::vector<cplx> p;   // p[j]: report-form mode j's estimate
+    int passes = 0;        // matrices assembled (groups, over all passes)
+    int smith_phases = 0;  // coefficient sets computed for the interpolation
+    double bound = 0.0;    // ScreenCoefficients::bound
 };
+
+// The screen's coefficients (IBLADE 1, 2): phase r's Smith coefficients
+// (cfa, cma, cfq, cmq) as a series in the frequency ratio w = lam/lam0
+// (phase[r - 1]; no panels: computed exactly at each group's lam) when the
+// phase is present (harmonic above pk_phase_floor) in more than
+// pk_screen_exact_modes modes; on the hull of 1 and those modes' report-form
+// w, widened by pk_screen_margin of its width on each side but w = 1's;
+// panels split at the phase's own resonance crossings (branch ends), each by
+// the rule of pk_screen_start (the report form's coefficients where a node is
+// w = 1).
+struct ScreenCoefficients {
+    std::vector<PiecewiseSeries> phase;
+    double bound = 0.0;    // largest panel bound (relative, at its check nodes)
+    int smith_phases = 0;  // coefficient sets computed for the nodes
+};
+ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterMode>& modes,
+                                       const std::vector<PhaseResult>& phases);
+
+// The report form's phases (at lam0) with the coefficients of the series at
+// lam (outside a phase's range those of its nearer end).
+std::vector<PhaseResult> screen_phases(const ScreenCoefficients& s,
+                                       const std::vector<PhaseResult>& phases, double lam,
+                                       double lam0);
+
+// The screen; given: these coefficients instead of screen_coefficients'.
 PkScreen screen_modes(const Case& c, const std::vector<double>& support,
                       const std::vector<FlutterMode>& modes, const std::vector<PhaseResult>& phases,
-                      double damping_frequency_ratio = 1.0, double width = pk_screen_width);
+                      double damping_frequency_ratio = 1.0, double width = pk_screen_width,
+                      bool interpolate = true, const ScreenCoefficients* given = nullptr);
 
 // Makes NPK modes of r.eigen (the report form) frequency-consistent
 // (pk_iterations, rfreq_mode set): NPK = 0 every mode; else the NPK least
@@ -60,6 +101,7 @@ void make_frequency_consistent(const Case& c, const std::vector<double>& support
 // are recomputed. Exposed for tests.
 FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
                             const FlutterMode& start, double damping_frequency_ratio = 1.0,
-                            const std::vector<PhaseResult>* reuse = nullptr);
+                            const std::vector<PhaseResult>* reuse = nullptr,
+                            const ScreenCoefficients* guide = nullptr);
 
 }  // namespace mistflut

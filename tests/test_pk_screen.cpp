@@ -1,0 +1,202 @@
+// The screen of IPK = 1, NPK > 0 with interpolated coefficients (src/pk.cpp
+// screen_coefficients, the series of src/forced_pk.cpp; docs/theory.md §8.1).
+// Expected values: closed forms for the series' maps, Smith's coefficients
+// computed exactly at the same lam, and the screen run with exact
+// coefficients at every group's lam (interpolate = false) as before.
+#include "analysis.hpp"
+#include "deck.hpp"
+#include "forced_pk.hpp"
+#include "pk.hpp"
+#include "pk_test_cases.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+using namespace mistflut;
+
+namespace {
+
+// The report form of an IPK = 1 case.
+CaseResult report_form(const Case& c)
+{
+    Case r = c;
+    r.ipk = 0;
+    return analyse_case(r);
+}
+
+// The screen of a case's report form, interpolated (fast) and with exact
+// coefficients at every group's lam (exact), and the bound of an estimate's
+// difference: 4 (mu/lam0^2) |1 + p| pk_screen_tolerance 0.6 (see below).
+struct Screens {
+    CaseResult report;
+    PkScreen fast, exact;
+    double tol(const Case& c, cplx p) const
+    {
+        return 4.0 * c.amu / (c.rfreq * c.rfreq) * std::abs(1.0 + p) * pk_screen_tolerance * 0.6;
+    }
+};
+Screens screens(const Case& c)
+{
+    Screens s;
+    s.report = report_form(c);
+    const CaseResult& r = s.report;
+    s.fast = screen_modes(c, r.support, r.eigen.modes, r.phases);
+    s.exact = screen_modes(c, r.support, r.eigen.modes, r.phases, 1.0, pk_screen_width, false);
+    return s;
+}
+
+// The index the NPK = 1 ranking follows: least Im p, then least Re p.
+std::size_t least_stable(const std::vector<cplx>& p)
+{
+    std::size_t best = 0;
+    for (std::size_t j = 1; j < p.size(); ++j)
+        if (p[j].imag() < p[best].imag() ||
+            (p[j].imag() == p[best].imag() && p[j].real() < p[best].real()))
+            best = j;
+    return best;
+}
+
+}  // namespace
+
+// Expected: the panel maps make the closed forms polynomials in s, so the
+// series reproduces them to rounding: on [0.9, c] (plain lo, branch hi at the
+// crossing c = 1.05) w = c - (c - 0.9)(1 - s)^2 and on [c, 1.2] (branch lo,
+// plain hi) w = c + (1.2 - c) s^2, so sqrt|w - c| is linear and w^2 quartic
+// in s: level 4 is exact, its check at level 8's nodes passes and the kept
+// level 8 is exact too. 1e-13: about ten terms of size 1 rounded.
+TEST(PkScreenSeries, PlainAndBranchEndsReproduceTheirClosedForms)
+{
+    const double cross = 1.05;
+    auto f = [cross](double w) {
+        return std::vector<cplx>{cplx(w * w, 0.0), cplx(0.0, std::sqrt(std::fabs(w - cross)))};
+    };
+    SeriesRule rule;
+    rule.start = 1;
+    rule.tolerance = 1e-12;
+    rule.max_intervals = 16;
+    rule.branch_band_ends = false;
+    PiecewiseSeries s;
+    const TermLoads t = term_series(f, {cross}, 0, 0.9, 1.2, rule, 1, s);
+    ASSERT_EQ(s.panels.size(), 2u);
+    EXPECT_FALSE(s.panels[0].branch_lo);
+    EXPECT_TRUE(s.panels[0].branch_hi);
+    EXPECT_TRUE(s.panels[1].branch_lo);
+    EXPECT_FALSE(s.panels[1].branch_hi);
+    EXPECT_TRUE(t.converged);
+    std::vector<cplx> v;
+    for (int i = 0; i <= 60; ++i) {
+        const double w = 0.9 + 0.3 * i / 60.0;
+        series_at(s, w, v);
+        const std::vector<cplx> e = f(w);
+        for (std::size_t k = 0; k < e.size(); ++k)
+            EXPECT_LT(std::abs(v[k] - e[k]), 1e-13) << "w " << w << " entry " << k;
+    }
+}
+
+// Expected: at every mode's final screen lam (lam0 Re sqrt(1 + p) of its
+// estimate) the interpolated coefficients are Smith's computed there, to the
+// rule's bound: pk_screen_tolerance of the largest coefficient. That bound is
+// the coarser level's error at the kept level's new nodes, so the kept series
+// should do better; the measured error is printed.
+TEST(PkScreen, InterpolatedCoefficientsAreSmithsAtTheScreensLam)
+{
+    const Case c = six_blade_case(1);
+    const CaseResult r = report_form(c);
+    const ScreenCoefficients sc = screen_coefficients(c, r.eigen.modes, r.phases);
+    const PkScreen screen = screen_modes(c, r.support, r.eigen.modes, r.phases);
+    EXPECT_LE(sc.bound, pk_screen_tolerance);
+    double worst = 0.0;
+    for (const cplx& p : screen.p) {
+        Case s = c;
+        s.rfreq = c.rfreq * std::sqrt(1.0 + p).real();
+        const std::vector<PhaseResult> exact = case_phases(s);
+        const std::vector<PhaseResult> got = screen_phases(sc, r.phases, s.rfreq, c.rfreq);
+        double big = 0.0, err = 0.0;
+        for (std::size_t k = 0; k < exact.size(); ++k) {
+            ASSERT_FALSE(sc.phase[k].panels.empty());
+            const LeCoefficients &a = exact[k].smith.c, &b = got[k].smith.c;
+            for (cplx x : {a.cfa, a.cma, a.cfq, a.cmq}) big = std::max(big, std::abs(x));
+            err = std::max({err, std::abs(a.cfa - b.cfa), std::abs(a.cma - b.cma),
+                            std::abs(a.cfq - b.cfq), std::abs(a.cmq - b.cmq)});
+        }
+        worst = std::max(worst, err / big);
+        EXPECT_LE(err, pk_screen_tolerance * big) << "lam " << s.rfreq;
+    }
+    std::printf(
+        "  largest interpolation error at the screen's lam: %.2e of the largest "
+        "coefficient (bound %.0e)\n",
+        worst, pk_screen_tolerance);
+}
+
+// Expected: the interpolated screen's estimates are those of the screen with
+// exact coefficients at every group's lam (the screen before the series):
+// the estimate moves with the coefficients by about (mu/lam0^2) |1 + p| dC,
+// dC the coefficient error, at most pk_screen_tolerance times the largest
+// coefficient (0.6 here); a factor 4 is allowed for the carried estimates
+// (each mode's estimate carried along its secant from the group's lam) and
+// the non-normal rotor. And NPK = 1 follows the same mode (ND -1, the least
+// stable consistent one, tests/test_pk.cpp).
+TEST(PkScreen, InterpolatedEstimatesAreTheExactScreens)
+{
+    const Case c = six_blade_case(1);
+    const Screens s = screens(c);
+    EXPECT_EQ(s.exact.smith_phases, 0);
+    for (std::size_t j = 0; j < s.fast.p.size(); ++j) {
+        EXPECT_NEAR(s.fast.p[j].real(), s.exact.p[j].real(), s.tol(c, s.exact.p[j])) << j;
+        EXPECT_NEAR(s.fast.p[j].imag(), s.exact.p[j].imag(), s.tol(c, s.exact.p[j])) << j;
+    }
+    EXPECT_EQ(least_stable(s.fast.p), least_stable(s.exact.p));
+    EXPECT_EQ(s.report.eigen.modes[least_stable(s.fast.p)].nd, -1);
+}
+
+// Expected: on the report's mistuned TP125 deck (fig13_tp125_mistuned, 38
+// blades, every phase in every mode) the interpolated screen ranks the same
+// mode first as the exact one, ND -5 (the least stable consistent mode of
+// NPK = 0 as well, Im p about -0.0008: theory §8.1, checked by running NPK =
+// 0), and its estimate is the exact screen's to the bound of the test above.
+// It needs far fewer coefficient sets than the exact screen's groups: fewer
+// than 10 per phase.
+TEST(PkScreen, MistunedTp125RanksTheSameModeFirst)
+{
+    const Case c = reference_pk_case("fig13_tp125_mistuned.nml", 1, 1);
+    const Screens s = screens(c);
+    const std::size_t j = least_stable(s.fast.p);
+    EXPECT_EQ(j, least_stable(s.exact.p));
+    EXPECT_EQ(s.report.eigen.modes[j].nd, -5);
+    EXPECT_NEAR(s.fast.p[j].real(), s.exact.p[j].real(), s.tol(c, s.exact.p[j]));
+    EXPECT_NEAR(s.fast.p[j].imag(), s.exact.p[j].imag(), s.tol(c, s.exact.p[j]));
+    EXPECT_LT(s.fast.smith_phases, 10 * c.nblade);
+    std::printf("  ND -5: interpolated %.6f%+.6fi, exact %.6f%+.6fi, %d coefficient sets\n",
+                s.fast.p[j].real(), s.fast.p[j].imag(), s.exact.p[j].real(), s.exact.p[j].imag(),
+                s.fast.smith_phases);
+}
+
+// Expected: on the mistuned TP125 deck NPK = 1 follows the mode NPK = 0
+// finds least stable among all 38 consistent ones (ND -5, Im p -0.000757 at
+// lam 1.86048 with the deck's coefficients, NPK = 0's listing; 1e-5 and 1e-4
+// only identify it), by the same search from the same start with the same
+// series (so to 1e-12 relative, as PkMethod.AllModesAndLeastStableAgree);
+// only that one mode is consistent with NPK = 1.
+TEST(PkScreen, MistunedTp125LeastStableAsNpk0)
+{
+    const Case one = reference_pk_case("fig13_tp125_mistuned.nml", 1, 1);
+    Case all = one;
+    all.npk = 0;
+    const CaseResult r1 = analyse_case(one), r0 = analyse_case(all);
+    const FlutterMode &m1 = r1.eigen.modes.front(), &m0 = r0.eigen.modes.front();
+    ASSERT_GT(m1.pk_iterations, 0);
+    for (const FlutterMode& m : r0.eigen.modes) EXPECT_GT(m.pk_iterations, 0);
+    EXPECT_EQ(m1.nd, m0.nd);
+    EXPECT_EQ(m0.nd, -5);
+    EXPECT_NEAR(m1.p.real(), m0.p.real(), 1e-12 * std::abs(m0.p));
+    EXPECT_NEAR(m1.p.imag(), m0.p.imag(), 1e-12 * std::abs(m0.p));
+    EXPECT_NEAR(m0.p.imag(), -0.000757, 1e-5);
+    EXPECT_NEAR(m0.rfreq_mode, 1.86048, 1e-4);
+    int consistent = 0;
+    for (const FlutterMode& m : r1.eigen.modes) consistent += m.pk_iterations > 0;
+    EXPECT_EQ(consistent, 1);
+}
