@@ -63,12 +63,13 @@ const ContourTable& contour_table()
 // Tail amplitude at complex v for side (0: x > 0, 1: x < 0) and sigma.
 void tail_point(const Flow& f, cplx v, double sigma, cplx amp[2], cplx& eps)
 {
-    const cplx absu = sigma * f.ustar + 1.0 / v;  // continuation of |u|
+    const cplx iv = 1.0 / v;
+    const cplx absu = sigma * f.ustar + iv;  // continuation of |u|
     const cplx d2 = f.del * f.del / (absu * absu);
     const cplx sq = std::sqrt(1.0 - d2);
     const cplx gam = absu * sq;
     eps = absu * d2 / (1.0 + sq);
-    const cplx kap = f.kc + f.ustar + sigma / v;
+    const cplx kap = f.kc + f.ustar + sigma * iv;  // sigma = +-1: the bits of sigma / v
     cplx kp, km;
     roots(f, kap, gam, kp, km);
     for (int side = 0; side < 2; ++side) {
