@@ -85,7 +85,6 @@ LogTransform log_transform(const KernelFit& kf)
     return t;
 }
 
-
 // Gauss-Legendre points for R on a side of length len (in th) with nr coefficients, N terms:
 // in proportion to the side's length. The integrand R(x(th)) b_j(th) has about nr/2 + N/2
 // cosine harmonics per pi of th (R's Chebyshev degree in x = (cos th - cos th_i)/2, the basis

@@ -153,9 +153,9 @@ template <bool Keep>
         const cplx zeta_s(t, sigma * y);
         cplx pole;
         bool log_kept;
-        const cplx acc =
-            ts ? tail_direction(f, side, si, ts[si], y, &pole, &log_kept)
-               : tail_direction(f, side, si, tail_sample(f, x, si, Keep), y, &pole, &log_kept);
+        const cplx acc = ts
+            ? tail_direction(f, side, si, ts[si], y, &pole, &log_kept)
+            : tail_direction(f, side, si, tail_sample(f, x, si, Keep), y, &pole, &log_kept);
         // e^{i psi}, psi = phi x + u* zeta_s, as the square of e^{i psi/2}
         const cplx psi = f.phi * x + f.ustar * zeta_s;
         const cplx ehalf = exp_polar(0.5 * kI * psi);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "deck.hpp"
+#include "tp125_deck.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -25,13 +26,7 @@ inline Case six_blade_case(int npk)
     c.title = "SIX";
     c.nblade = 6;
     c.fref_hz = 1000.0;
-    c.iaero = 1;
-    c.soverc = 0.8134;
-    c.staggr_deg = 29.75;
-    c.mach = 0.795;
-    c.rfreq = 1.79;
-    c.eta = 0.44;
-    c.amu = 0.76;
+    tp125_deck::assign_cascade(c);
     const double x[6] = {1.0, -1.0, 0.5, -0.3, 0.2, 0.0};
     for (double v : x) c.gamma.push_back(std::pow(1.0 + 1e-4 * v, 2) - 1.0);
     c.dpi.assign(6, 0.0);

@@ -9,6 +9,7 @@
 
 #include "analysis.hpp"
 #include "deck.hpp"
+#include "tp125_deck.hpp"
 #include "flutter.hpp"
 #include "plots.hpp"
 #include "tables.hpp"
@@ -92,13 +93,7 @@ inline void make_case(Case& c, CaseResult& r)
     c.title = "TP125-like <&> 'quoted' _x^2 {a} @b \\ 12 blades";
     c.nblade = 12;
     c.fref_hz = 1098.0;
-    c.iaero = 1;
-    c.soverc = 0.8134;
-    c.staggr_deg = 29.75;
-    c.mach = 0.795;
-    c.rfreq = 1.79;
-    c.eta = 0.44;
-    c.amu = 0.76;
+    tp125_deck::assign_cascade(c);
     c.imech = 1;
     c.fring_hz = 1098.0;
     c.ivec = 1;
