@@ -183,9 +183,16 @@ FlutterMode flutter_mode_from_p(cplx p, double fref_hz)
     m.freq_hz = fref_hz * root.real();
     m.logdec = 2.0 * pi * root.imag() / root.real();
     m.stable = p.imag() >= 0.0;
+    if (p.imag() == 0.0 && 1.0 + p.real() <= 0.0)
+        throw NumericalFailure(
+            "eigenvalue p = " + cplx_text(p) +
+            " has omega^2 = (1 + p) w0^2 <= 0: a static divergence, not a flutter mode, so it "
+            "has no frequency or log decrement; with a support (IMECH > 0) the support's "
+            "compliance is then negative, as just above a ring or support natural frequency: "
+            "characterise it away from one (FRING)");
     if (!std::isfinite(m.nu.real()) || !std::isfinite(m.nu.imag()) || !std::isfinite(m.freq_hz) ||
         !std::isfinite(m.logdec))
-        throw NumericalFailure("flutter_mode: p = " + cplx_text(p) +
+        throw NumericalFailure("eigenvalue p = " + cplx_text(p) +
                                " gives no finite frequency and log decrement");
     return m;
 }

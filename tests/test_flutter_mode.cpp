@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 using mistflut::cplx;
@@ -81,4 +82,27 @@ TEST(FlutterMode, StabilityAndLogDecrementSign)
                  mistflut::NumericalFailure);
     EXPECT_THROW(mistflut::flutter_mode_from_p(cplx(-2.0, 0.0), 1000.0),
                  mistflut::NumericalFailure);
+}
+
+// Formula: 1 + p = (omega/w0)^2. A real eigenvalue with 1 + p <= 0 (p = -3.7, the root a
+// new user met with FRING just above the 12-blade ring's n = 2 frequency, 391.6 Hz) is a
+// static divergence: no frequency, no log decrement. It must stop the case with a message
+// that says so and points at the support, not at an internal routine; 1 + p = +0 is the
+// limit (omega = 0) and also has no log decrement. A p just inside, -0.999, is an ordinary
+// slow mode: f = FREF sqrt(0.001) to rounding (relative 4 eps: a sqrt and a product).
+TEST(FlutterMode, StaticDivergenceIsNamed)
+{
+    for (double pr : {-3.70762002114878, -1.0}) {
+        try {
+            mistflut::flutter_mode_from_p(cplx(pr, -0.0), 1000.0);
+            ADD_FAILURE() << "p = " << pr << " did not throw";
+        } catch (const mistflut::NumericalFailure& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find("static divergence"), std::string::npos) << what;
+            EXPECT_NE(what.find("FRING"), std::string::npos) << what;
+            EXPECT_EQ(what.find("flutter_mode"), std::string::npos) << what;
+        }
+    }
+    const FlutterMode m = mistflut::flutter_mode_from_p(cplx(-0.999, 0.0), 1000.0);
+    EXPECT_NEAR(m.freq_hz, 1000.0 * std::sqrt(0.001), 4.0 * 2.2e-16 * m.freq_hz);
 }
