@@ -27,13 +27,15 @@ fi
 jobs=$(nproc 2>/dev/null || echo 2)
 mpi=OFF; if command -v mpicxx >/dev/null 2>&1 && command -v mpirun >/dev/null 2>&1; then mpi=ON; fi
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMISTFLUT_MPI="$mpi"
-cmake --build build -j"$jobs"
+# run needs the program alone; test builds everything (tests, benchmarks, listcmp)
+if [ "$what" = run ]; then cmake --build build -j"$jobs" --target mistflut
+else cmake --build build -j"$jobs"; fi
 
 case "$what" in
   run)
-    ./build/mistflut reference_cases/fig09_tp125.nml -o tp125.lst
-    sed -n '/ SUMMARY/,$p' tp125.lst
-    echo "(the whole listing of the report's test point 125, tuned, is in tp125.lst)"
+    ./build/mistflut reference_cases/fig09_tp125.nml -o build/tp125.lst
+    sed -n '/ SUMMARY/,$p' build/tp125.lst
+    echo "(the whole listing of the report's test point 125, tuned, is in build/tp125.lst)"
     ;;
   test)
     ctest --test-dir build --output-on-failure -j"$jobs" | tee build/ctest.log

@@ -37,7 +37,9 @@ void usage(std::ostream& os, const po::options_description& opts)
        << opts << "\nDeck variables (docs/deck.md):\n"
        << deck_summary()
        << "\nExit status: 0 done; 2 bad input (FILE:LINE:COL: error: ...), nothing written;\n"
-          "3 numerical failure (the case is named), nothing written.\n";
+          "3 numerical failure (the case is named), nothing written. With --plot, gnuplot\n"
+          "runs after every file is in place: not on PATH, exit 2, a script it rejects,\n"
+          "exit 3, the tables and scripts kept to rerun by hand (README.md).\n";
 }
 
 // The option values' own checks; an empty string when they pass.
