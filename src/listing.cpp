@@ -245,7 +245,8 @@ static std::string sweep_section(const Case& c, const SweepResult& sw)
 }
 
 // The SUMMARY's last line for a swept case: the verdict at the deck's own
-// value, and how many boundaries the sweep found. SIGMAF enters only the
+// value (not "only" there: the next line gives the sweep's boundaries), and how
+// many boundaries the sweep found. SIGMAF enters only the
 // Monte Carlo, so a SIGMAF sweep's verdict is that of the deck's own blades
 // and its sweep values are Monte Carlo means: the text says so.
 static std::string swept_verdict(const Case& c, const SweepResult& sw)
@@ -254,8 +255,8 @@ static std::string swept_verdict(const Case& c, const SweepResult& sw)
     const bool sigmaf = c.sweep == "SIGMAF";
     const std::string verdict = verdict_text(c, sw.at_deck_value);
     const std::string where = sigmaf
-        ? std::string("OF THE DECK'S OWN BLADES (GAMMA) ONLY;")
-        : printf_string("AT THE DECK'S OWN %s = %s ONLY;", c.sweep.c_str(),
+        ? std::string("OF THE DECK'S OWN BLADES (GAMMA);")
+        : printf_string("AT THE DECK'S OWN %s = %s;", c.sweep.c_str(),
                         fortran_e(sweep_value(c), 13, 6).c_str());
     // The IPK = 1 split makes the line too long for the page: then two lines.
     const bool wrap = verdict.size() + 1 + where.size() > static_cast<std::size_t>(page_width);

@@ -162,7 +162,7 @@ TEST(SweepSearch, BoundariesWith20PointsEqualADense2000PointScan)
     // The listing: verdict at the deck's value with the count, and the search.
     const std::string text =
         studies_listing(c, Studies{false, {}, true, sw, false, {}, nullptr, false, {}});
-    EXPECT_NE(text.find("AT THE DECK'S OWN RFREQ =  1.000000E+00 ONLY"), std::string::npos);
+    EXPECT_NE(text.find("AT THE DECK'S OWN RFREQ =  1.000000E+00;"), std::string::npos);
     EXPECT_NE(text.find("FINDS " + std::to_string(roots.size()) + " FLUTTER BOUNDARIES"),
               std::string::npos);
     EXPECT_NE(text.find("GUARANTEED:"), std::string::npos);
@@ -224,7 +224,7 @@ TEST(SweepListing, SigmafVerdictIsThatOfTheDecksBlades)
     sw.at_deck_value.modes = 8;
     const std::string text =
         studies_listing(c, Studies{false, {}, true, sw, false, {}, nullptr, false, {}});
-    EXPECT_NE(text.find("OF THE DECK'S OWN BLADES (GAMMA) ONLY"), std::string::npos) << text;
+    EXPECT_NE(text.find("OF THE DECK'S OWN BLADES (GAMMA);"), std::string::npos) << text;
     EXPECT_EQ(text.find("AT THE DECK'S OWN SIGMAF"), std::string::npos);
     EXPECT_NE(text.find("(BELOW, MONTE CARLO MEANS) FINDS 0 FLUTTER BOUNDARIES"),
               std::string::npos);
