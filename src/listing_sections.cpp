@@ -153,12 +153,15 @@ static std::string legacy_accuracy(const Case& c, const CaseResult& r)
         }
         line += printf_string(" %d", ph.r);
     }
-    if (!line.empty())
-        s += printf_string(
-            "  *** WARNING: LEGACY COEFFICIENTS MORE THAN %s OFF THE CONVERGED ONES"
-            " (USE ICONV=1) AT PHASES R =\n%s%s\n",
-            fortran_e(kLegacyWarn, 8, 1).c_str(), off.c_str(), line.c_str());
-    return s;
+    if (line.empty()) return s;
+    const std::string warning = printf_string(
+        "  *** WARNING: LEGACY COEFFICIENTS MORE THAN %s OFF THE CONVERGED ONES"
+        " (USE ICONV=1) AT PHASES R =",
+        fortran_e(kLegacyWarn, 8, 1).c_str());
+    // the phases beside the warning when they fit on its line, else below it
+    if (off.empty() && warning.size() + line.size() <= static_cast<std::size_t>(page_width))
+        return s + warning + line + "\n";
+    return s + warning + "\n" + off + line + "\n";
 }
 
 std::string coefficient_tables(const Case& c, const CaseResult& r)
