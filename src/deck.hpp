@@ -44,6 +44,7 @@ struct Case {
     bool card_form = false;              // read from fixed-format cards
     std::vector<nml::Warning> warnings;  // what the reader let pass but doubts (card fields)
     bool converged_by_option = false;    // ICONV = 1 set by --converged, not by the deck
+    bool ncoll_by_option = false;        // NCOLL set by --ncoll, not by the deck
 
     // Blades
     int nblade = 0;             // N

@@ -51,10 +51,15 @@ std::string input_echo(const Case& c)
         if (c.iaero == 1) {
             iv("NCOLL", c.ncoll,
                std::string(row("NCOLL").meaning) +
-                   (c.iconv ? " (not used: converged solution)" : ""));
+                   (c.iconv ? " (not used: converged solution)" : "") +
+                   (c.ncoll_by_option ? ", set by --ncoll" : ""));
             iv("ICONV", c.iconv,
                choice_text(row("ICONV"), c.iconv) +
-                   (c.converged_by_option ? ", set by --converged" : ""));
+                   (c.converged_by_option ? ", set by --converged" : "") +
+                   (c.legacy_error && !c.iconv
+                        ? ", with the converged solution beside it at every phase "
+                          "(--legacy-error)"
+                        : ""));
             if (c.iconv) rv("ATOL", c.atol);
         }
     }

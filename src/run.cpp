@@ -79,7 +79,10 @@ std::vector<Case> read_cases(const RunOptions& opt,
         cases.insert(cases.end(), more.begin(), more.end());
     }
     for (Case& c : cases) {
-        if (opt.ncoll > 0) c.ncoll = opt.ncoll;
+        if (opt.ncoll > 0) {
+            c.ncoll = opt.ncoll;
+            c.ncoll_by_option = true;
+        }
         if (opt.legacy_error) c.legacy_error = true;
         if (opt.converged) {
             c.iconv = 1;

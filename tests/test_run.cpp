@@ -378,6 +378,36 @@ TEST(Run, ProgressReachesOnlyTheTerminal)
     EXPECT_EQ(out.str().find_first_of("\r\x1b"), std::string::npos);
 }
 
+// Expected: the run options that change a case's numbers leave their mark in its INPUT echo,
+// as --converged does ("set by --converged"), so that a listing says how it was made: a
+// deck's NCOLL replaced by --ncoll reads "set by --ncoll", and --legacy-error on the legacy
+// solution says the converged one was computed beside it. Without the options, neither.
+TEST(Run, OptionsThatChangeTheNumbersAreEchoed)
+{
+    const std::string dir = scratch_dir("echo");
+    write_text(dir + "/tp.nml",
+               "TP125 LEGACY\n&CASE NBLADE = 4, FREF = 100., IAERO = 1, SOVERC = 0.8134,\n"
+               "      STAGGR = 29.75, MACH = 0.795, RFREQ = 1.79, ETA = 0.44, AMU = 0.76 /\n");
+    for (bool with : {false, true}) {
+        std::ostringstream out;
+        RunOptions opt;
+        opt.decks = {dir + "/tp.nml"};
+        opt.out = &out;
+        opt.quiet = true;
+        if (with) {
+            opt.ncoll = 4;
+            opt.legacy_error = true;
+        }
+        const RunResult r = run_decks(opt);
+        ASSERT_EQ(r.status, exit_done) << r.messages;
+        EXPECT_EQ(out.str().find("NCOLL                 4") != std::string::npos,
+                  with);  // default 5
+        EXPECT_EQ(out.str().find("set by --ncoll") != std::string::npos, with);
+        EXPECT_EQ(out.str().find("beside it at every phase (--legacy-error)") != std::string::npos,
+                  with);
+    }
+}
+
 // Expected (README "Running"): an output that is the same file as an input
 // deck -- the deck itself, a hard link to it, a symbolic link to it -- is bad
 // input, exit 2 with "PATH: error: output would overwrite the input deck
