@@ -155,8 +155,13 @@ std::map<std::string, std::string> vg_plot_scripts(const Case& c, const SweepRes
     v["SPEED"] = speed ? "1" : "0";
     v["X0"] = number(c.rfreq);
     const std::string var = speed ? "flow speed U/U0" : c.sweep;
-    v["TITLE2"] = "V-g / V-f: the " + std::to_string(vg_modes) + " least stable modes against " +
-        var +
+    // with IPK = 1, NPK > 0 a node keeps its NPK consistent modes alone (one curve for NPK = 1)
+    const int kept = c.ipk == 1 && c.npk > 0 ? std::min(vg_modes, c.npk) : vg_modes;
+    const std::string which = c.ipk == 1 ? " consistent" : "";
+    v["TITLE2"] = "V-g / V-f: the " +
+        (kept == 1 ? "least stable" + which + " mode"
+                   : std::to_string(kept) + " least stable" + which + " modes") +
+        " against " + var +
         (sw.boundaries.empty() ? "; no boundary in the range" : "; flutter boundaries dotted");
     char xlabel[160];
     if (speed)

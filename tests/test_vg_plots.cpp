@@ -242,7 +242,7 @@ TEST(VgPlots, PictureDrawsTheTableAndTheBoundaries)
 }
 
 // Expected: a sweep of RFREQ with IPK = 1 is drawn against the flow speed
-// U/U0 = RFREQ0/RFREQ: the boundaries the script draws are RFREQ0 over those
+// U/U0 = RFREQ0/RFREQ, titled as the one consistent mode it keeps (NPK = 1): the boundaries the script draws are RFREQ0 over those
 // of caseNN_boundary.csv (here 1.79/0.9 + 1.79/1.2, 1e-9 relative), the
 // nodes' x likewise, and the axis says so. Hand-made sweep: the drawing, not
 // the sweep, is under test.
@@ -272,6 +272,9 @@ TEST(VgPlots, RfreqSweepWithPkIsDrawnAgainstFlowSpeed)
     const auto scripts = vg_plot_scripts(c, st.sweep);
     ASSERT_EQ(scripts.size(), 1u);
     EXPECT_NE(scripts.begin()->second.find("flow speed U/U0 = RFREQ0/RFREQ"), std::string::npos);
+    // NPK = 1 (the default): one consistent mode per node, and the title says so
+    EXPECT_NE(scripts.begin()->second.find("the least stable consistent mode against flow speed"),
+              std::string::npos);
     spit(dir + "/case04_vg.gp", scripts.begin()->second);
     std::string why;
     ASSERT_EQ(run_gnuplot(gp, dir, "case04_vg.gp", true, &why), 0) << why;
