@@ -1,6 +1,7 @@
 // Reading decks and writing outputs safely (files.hpp).
 #include "files.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <algorithm>
 #include <exception>
 #include <fstream>
 #include <iostream>
@@ -183,6 +185,26 @@ void write_all(const std::map<std::string, std::string>& files)
     for (const auto& d : done)
         if (std::rename(d.first.c_str(), d.second.c_str()) != 0)
             fail(d.second + ": error: cannot rename the finished file into place");
+}
+
+std::vector<std::string> stale_case_files(const std::string& dir,
+                                          const std::set<std::string>& names)
+{
+    std::vector<std::string> stale;
+    DIR* d = opendir(dir.c_str());
+    if (!d) return stale;
+    while (const dirent* e = readdir(d)) {
+        const std::string name = e->d_name;
+        std::size_t k = 4;
+        while (k < name.size() && name[k] >= '0' && name[k] <= '9') ++k;
+        if (name.compare(0, 4, "case") != 0 || k == 4 || k >= name.size() || name[k] != '_')
+            continue;
+        if (names.count(name)) continue;
+        stale.push_back(name);
+    }
+    closedir(d);
+    std::sort(stale.begin(), stale.end());
+    return stale;
 }
 
 }  // namespace mistflut

@@ -7,6 +7,7 @@
 
 #include <iosfwd>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -58,5 +59,10 @@ void remove_made_dirs(const std::vector<std::string>& made);
 // written in place, after the temporaries and before the renames: renaming
 // over it would replace the device (as root) and prove nothing.
 void write_all(const std::map<std::string, std::string>& files);
+
+// The files in dir named like a case's output (caseNN_...) that are not among names (this
+// run's): what an earlier run left there, sorted.
+std::vector<std::string> stale_case_files(const std::string& dir,
+                                          const std::set<std::string>& names);
 
 }  // namespace mistflut

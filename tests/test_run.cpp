@@ -408,6 +408,35 @@ TEST(Run, OptionsThatChangeTheNumbersAreEchoed)
     }
 }
 
+// Expected: a --csv directory that an earlier run filled with more cases keeps those files
+// (nothing is deleted), and the run says which files are not its own, naming them; a run
+// into a fresh directory, or one that writes every file there, says nothing.
+TEST(Run, EarlierRunsFilesInTheCsvDirectoryAreNamed)
+{
+    const std::string dir = scratch_dir("stale");
+    write_text(dir + "/one.nml", four_blades);
+    write_text(dir + "/two.nml", std::string(four_blades) + four_blades);
+    auto run = [&](const std::string& deck) {
+        RunOptions opt;
+        opt.decks = {dir + "/" + deck};
+        opt.csv_dir = dir + "/csv";
+        opt.listing_path = dir + "/out.lst";
+        opt.quiet = true;
+        return run_decks(opt);
+    };
+    const RunResult first = run("two.nml");
+    ASSERT_EQ(first.status, exit_done) << first.messages;
+    EXPECT_EQ(first.messages.find("also holds"), std::string::npos) << first.messages;
+    const RunResult again = run("two.nml");
+    EXPECT_EQ(again.messages.find("also holds"), std::string::npos) << again.messages;
+    const RunResult second = run("one.nml");
+    ASSERT_EQ(second.status, exit_done) << second.messages;
+    EXPECT_NE(second.messages.find("also holds"), std::string::npos) << second.messages;
+    EXPECT_NE(second.messages.find("case02_eigenvalues.csv"), std::string::npos) << second.messages;
+    EXPECT_EQ(second.messages.find("case01_"), std::string::npos) << second.messages;
+    EXPECT_FALSE(slurp(dir + "/csv/case02_eigenvalues.csv").empty());  // left as it was
+}
+
 // Expected (README "Running"): an output that is the same file as an input
 // deck -- the deck itself, a hard link to it, a symbolic link to it -- is bad
 // input, exit 2 with "PATH: error: output would overwrite the input deck
