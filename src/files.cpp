@@ -117,7 +117,7 @@ void check_listing_dir(const std::string& listing_path)
     // to root where no file can be made (/proc, /sys, a read-only mount).
     if (const int err = probe_writable(dir))
         throw BadInput{listing_path + ": error: -o: directory " + dir +
-                       " is not writable: " + std::strerror(err)};
+                       " is not writable: creating a file there failed: " + std::strerror(err)};
 }
 
 void make_output_dir(const std::string& dir, const std::string& option,
@@ -146,8 +146,9 @@ void make_output_dir(const std::string& dir, const std::string& option,
             throw cannot(errno);
     }
     if (const int err = probe_writable(path))
-        throw BadInput{dir + ": error: " + option +
-                       ": the directory is not writable: " + std::strerror(err)};
+        throw BadInput{
+            dir + ": error: " + option +
+            ": the directory is not writable: creating a file there failed: " + std::strerror(err)};
 }
 
 void remove_made_dirs(const std::vector<std::string>& made)

@@ -185,7 +185,7 @@ csv_read_only)
     "${as[@]}" "$bin" --csv ro good.deck >out.txt 2>err.txt </dev/null
     rc=$?
     [ "$rc" = 2 ] || bad "exit status $rc, expected 2"
-    stderr_is "ro: error: --csv: the directory is not writable: Permission denied"
+    stderr_is "ro: error: --csv: the directory is not writable: creating a file there failed: Permission denied"
     no_stdout; empty_dir ro
     ;;
 same_file_outputs)
@@ -305,7 +305,7 @@ dir_not_writable)
                           exec "$0" --plot rodir good.deck' "$bin" >out.txt 2>err.txt </dev/null
         rc=$?
         [ "$rc" = 2 ] || bad "read-only bind mount: exit status $rc, expected 2"
-        stderr_is "rodir: error: --plot: the directory is not writable: Read-only file system"
+        stderr_is "rodir: error: --plot: the directory is not writable: creating a file there failed: Read-only file system"
         no_stdout; empty_dir rodir
     else
         echo "note: not root or no unshare -m: the read-only mount part is skipped"
