@@ -4,6 +4,7 @@
 // --help and docs/deck.md (checked by test_deck) all read this table.
 #include "deck.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -422,12 +423,19 @@ std::string deck_reference_table()
 
 std::string deck_summary()
 {
-    constexpr std::size_t indent = 52, width = 100;  // meaning from column 53, lines to 100
-    std::string s;
-    char head[128];
+    // columns as wide as their longest entry; the meaning wraps at width, aligned
+    std::size_t wname = 0, wdefault = 0;
     for (const DeckVariable& v : table) {
-        std::snprintf(head, sizeof head, "  %-10s %-7s %-30s ", generic_name(v).c_str(),
-                      type_text(v).c_str(), default_text(v).c_str());
+        wname = std::max(wname, generic_name(v).size());
+        wdefault = std::max(wdefault, default_text(v).size());
+    }
+    const std::size_t indent = 2 + wname + 1 + 7 + 1 + wdefault + 1,
+                      width = std::max<std::size_t>(100, indent + 40);
+    std::string s;
+    char head[256];
+    for (const DeckVariable& v : table) {
+        std::snprintf(head, sizeof head, "  %-*s %-7s %-*s ", int(wname), generic_name(v).c_str(),
+                      type_text(v).c_str(), int(wdefault), default_text(v).c_str());
         std::string line = head, meaning = v.meaning;
         while (line.size() + meaning.size() > width) {
             std::size_t cut = meaning.rfind(' ', width - line.size());

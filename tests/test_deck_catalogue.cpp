@@ -188,17 +188,33 @@ TEST(Deck, NcollRangeIsTheTables)
 }
 
 // Expected: --help's summary has one line per variable (the long meanings
-// wrapped onto lines that start blank) and no line beyond 100 columns.
+// wrapped onto lines that start blank), no line beyond 100 columns, and its
+// columns aligned: every meaning, first or continued, starts in one column
+// (GAMMAM(k,m) and the longest defaults once pushed theirs right).
 TEST(Deck, HelpSummaryFromTable)
 {
     std::istringstream in(mistflut::deck_summary());
     std::string line;
-    std::size_t named = 0;
+    std::size_t named = 0, indent = 0;
+    std::vector<std::string> firsts;
     while (std::getline(in, line)) {
         EXPECT_LE(line.size(), 100u) << line;
-        if (line.compare(0, 3, "   ") != 0) ++named;
+        if (line.compare(0, 3, "   ") != 0) {
+            ++named;
+            firsts.push_back(line);
+        } else {
+            const std::size_t at = line.find_first_not_of(' ');
+            if (indent == 0) indent = at;
+            EXPECT_EQ(at, indent) << line;
+        }
     }
     EXPECT_EQ(named, mistflut::deck_variables().size());
+    ASSERT_GT(indent, 0u);
+    for (const std::string& f : firsts) {
+        ASSERT_GT(f.size(), indent) << f;
+        EXPECT_EQ(f[indent - 1], ' ') << f;
+        EXPECT_NE(f[indent], ' ') << f;
+    }
 }
 
 // Expected: an enumeration's words for one value, from the table's meaning.
