@@ -119,9 +119,13 @@ std::string pk_note(const Case& c)
     const std::string which = c.npk == 0
         ? "EVERY MODE"
         : "THE " + std::to_string(c.npk) + " LEAST STABLE OF A SCREEN OF EVERY MODE";
-    return "  IPK = 1: " + which +
+    const std::string s = "  IPK = 1: " + which +
         " MADE FREQUENCY-CONSISTENT (FLOW SPEED HELD,\n"
-        "  COEFFICIENTS AT RFREQ MODE = RFREQ RE SQRT(1+P)); - : REPORT FORM.\n";
+        "  COEFFICIENTS AT RFREQ MODE = RFREQ RE SQRT(1+P))";
+    if (c.npk == 0) return s + ".\n";
+    return s +
+        "; - : REPORT FORM, WHOSE STATE IS NOT\n"
+        "  A P-K ANSWER (THE MODE WAS NOT FOLLOWED; IT MAY SETTLE MORE OR LESS STABLE).\n";
 }
 
 std::string pk_verdict_caveat(const Case& c)
