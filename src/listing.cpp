@@ -254,10 +254,9 @@ static std::string swept_verdict(const Case& c, const SweepResult& sw)
     const std::size_t nb = sw.boundaries.size();
     const bool sigmaf = c.sweep == "SIGMAF";
     const std::string verdict = verdict_text(c, sw.at_deck_value);
-    const std::string where = sigmaf
-        ? std::string("OF THE DECK'S OWN BLADES (GAMMA);")
-        : printf_string("AT THE DECK'S OWN %s = %s;", c.sweep.c_str(),
-                        fortran_e(sweep_value(c), 13, 6).c_str());
+    const std::string where = sigmaf ? std::string("OF THE DECK'S OWN BLADES (GAMMA);")
+                                     : printf_string("AT THE DECK'S OWN %s = %s;", c.sweep.c_str(),
+                                                     fortran_e(sweep_value(c), 13, 6).c_str());
     // The IPK = 1 split makes the line too long for the page: then two lines.
     const bool wrap = verdict.size() + 1 + where.size() > static_cast<std::size_t>(page_width);
     std::string s = verdict + (wrap ? "\n           " : " ") + where + "\n";
