@@ -124,9 +124,9 @@ TailSample tail_sample(const Flow& f, double x, int si, bool keep_direct_log);
 constexpr int kDirectMax = 200;
 void direct_sums(cplx q, int n1, int J, cplx out[]);
 // The tail samples of the kernel fits' points, shared by the phases of one cascade: the key is
-// (s, xi, M, n1, jt, keep_direct_log). shared_tail gives null when the cache is full; the
-// kernel then computes the same samples itself (the same bits: whether a table exists never
-// changes a result). shared_samples gives the two directions at point k of fit level l on side
+// (s, xi, M, n1, jt, keep_direct_log), the 32 most recently made kept. Without a table
+// (kernel_regular's ts null) the kernel computes the same samples itself: the same bits,
+// so whether a table exists never changes a result. shared_samples gives the two directions at point k of fit level l on side
 // (0: [0, 1], 1: [-1, 0]), building that level on first use; a point the level shares with the
 // one before (l > 0, k % 3 == 1), which the fit never samples, is a logic_error.
 class SharedTail;

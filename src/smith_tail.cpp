@@ -4,6 +4,7 @@
 // phase weights them by its own F_j(y) h^-j, so the samples of the kernel fits are tabulated
 // once per geometry and (n1, jt) and read by every phase instead of being summed again.
 #include <array>
+#include <deque>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -178,8 +179,9 @@ public:
 
 namespace {
 
-// Geometries, (n1, jt) pairs kept: a run meets a few (TP125: n1 = 3 to 6 over the phases;
-// p-k moves n1 with lam). Beyond, the kernel computes its samples itself.
+// Geometries, (n1, jt) pairs kept: a case meets a few (TP125: n1 = 3 to 6 over the phases;
+// p-k moves n1 with lam); a sweep of the geometry a new one per node, so beyond this the
+// oldest table is dropped (the bits never depend on which tables exist).
 constexpr size_t kSharedTails = 32;
 
 void build_level(SharedTail& t, const Flow& f, int l)
@@ -205,11 +207,16 @@ std::shared_ptr<SharedTail> shared_tail(const Flow& f, bool keep_direct_log)
     using Key = std::array<double, 7>;
     static std::mutex mutex;
     static std::map<Key, std::shared_ptr<SharedTail>> cache;
+    static std::deque<Key> order;  // oldest first
     const Key key = {f.s, f.sx, f.cx, f.M, double(f.n1), double(f.jt), double(keep_direct_log)};
     std::lock_guard<std::mutex> lock(mutex);
     const auto it = cache.find(key);
     if (it != cache.end()) return it->second;
-    if (cache.size() >= kSharedTails) return nullptr;
+    if (cache.size() >= kSharedTails) {  // a phase still holding the oldest keeps its copy
+        cache.erase(order.front());
+        order.pop_front();
+    }
+    order.push_back(key);
     return cache.emplace(key, std::make_shared<SharedTail>(keep_direct_log)).first->second;
 }
 

@@ -143,3 +143,24 @@ TEST(SmithTail, SharedSamplesGiveTheKernelsOwnBits)
         }
     EXPECT_THROW(shared_samples(*table, f, 1, 0, 4), std::logic_error);
 }
+
+// Expected: a sweep of the geometry meets a new table per node; past the cache's 32 the
+// oldest is dropped, never refused (no slow path after the 32nd node), and a phase still
+// holding a dropped table keeps using it, with the bits of the kernel's own samples.
+// Tolerance: none (bit equality).
+TEST(SmithTail, OldTablesAreDroppedNotRefused)
+{
+    const Flow first = make_flow(cascade(0.81, 29.75, 0.795, 1.79), 1.0);
+    const std::shared_ptr<SharedTail> held = shared_tail(first, false);
+    ASSERT_TRUE(held);
+    for (int node = 0; node < 40; ++node) {
+        const Flow f = make_flow(cascade(0.82 + 0.01 * node, 29.75, 0.795, 1.79), 1.0);
+        EXPECT_TRUE(shared_tail(f, false)) << "node " << node;
+    }
+    const double x = fit_point(0.0, 1.0, 0, 5);
+    cplx lc_held, lc_own;
+    const cplx from_held =
+        kernel_regular(first, x, &lc_held, false, shared_samples(*held, first, 0, 0, 5));
+    EXPECT_EQ(from_held, kernel_regular(first, x, &lc_own, false, nullptr));
+    EXPECT_EQ(lc_held, lc_own);
+}
