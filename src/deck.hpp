@@ -181,6 +181,11 @@ struct DeckVariable {
     bool sweepable;       // SWEEP may name it
     const char* unit;     // SI unit, "" when dimensionless
     const char* meaning;  // one line; enumerations as "0 none; 1 ...; 2 ..."
+    // The setting of IAERO or IMECH under which the variable does something
+    // ("IMECH in 1,2"), given elsewhere it is an error; null: the switch its
+    // rule "required if IAERO..." or "required if IMECH..." names, if any
+    // (used_when, deck_check_detail.hpp).
+    const char* used = nullptr;
 };
 const std::vector<DeckVariable>& deck_variables();
 

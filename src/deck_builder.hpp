@@ -77,6 +77,7 @@ private:
     void check_blades();
     bool check_frequency_or_departure(const std::string& freq, const std::string& departure);
     void check_required();
+    void check_no_effect();
     void check_sweep();
     void check_studies();
     void check_blade_model();
@@ -92,6 +93,8 @@ private:
                                  int count2) const;
     void throw_if_any();
     const GivenValue* first_of(const std::string& name) const;
+    // A scalar's value, else the first element given of an array (rank 1 or 2).
+    const GivenValue* first_given(const std::string& name) const;
     void assemble_blades(Case& c);
     void assemble_studies(Case& c);
     Case assemble();

@@ -149,6 +149,14 @@ const GivenValue* Builder::first_of(const std::string& name) const
     return first;
 }
 
+const GivenValue* Builder::first_given(const std::string& name) const
+{
+    if (has(name)) return scalar_.at(name);
+    if (const GivenValue* g = first_of(name)) return g;
+    const auto it = mat_.find(name);
+    return it == mat_.end() || it->second.empty() ? nullptr : it->second.begin()->second;
+}
+
 void Builder::check_blades()
 {
     if (!check_frequency_or_departure("FBLADE", "GAMMA"))
@@ -208,6 +216,26 @@ void Builder::check_required()
                  "not given are zero); allowed ASUP(k,l) finite");
 }
 
+// A variable given with an IAERO or IMECH that does not use it (the table's
+// used_when): the ring's inputs with IMECH 0, 3, 4, Smith's cascade with
+// supplied coefficients, CMETA or CFA .. CMQ with another IAERO. IBLADE = 3's
+// replaced inputs are refused by check_strip_model instead.
+void Builder::check_no_effect()
+{
+    for (const DeckVariable& dv : deck_variables()) {
+        const char* when = used_when(dv);
+        const GivenValue* g = when ? first_given(dv.name) : nullptr;
+        if (!g || (iblade_ && *iblade_ == 3 && replaced_by_strips(dv.name))) continue;
+        const std::string on = std::string(when).substr(0, 5);  // IAERO, IMECH
+        const std::optional<long long>& v = on == "IAERO" ? iaero_ : imech_;
+        if (!v || condition_holds(when, on, *v)) continue;
+        bad_.add(g->value.pos,
+                 said(dv, *g) + " has no effect when " + on + " = " + std::to_string(*v) +
+                     "; allowed " + condition_text(when) + " with " + dv.name + ", or no " +
+                     dv.name);
+    }
+}
+
 // Study inputs that do nothing or contradict each other.
 void Builder::check_studies()
 {
@@ -220,13 +248,19 @@ void Builder::check_studies()
                              "'name' with SWFROM, SWTO and NSWEEP, or no " +
                              v);
     if (!nmc_) return;
+    const bool worst = has("IWORST") && integer("IWORST") == 1;  // SIGMAF bounds the search
+    const bool arranged = has("IARR") && integer("IARR") == 1;   // ISEED draws arrangements
+    if (*nmc_ == 0 && has("ISEED") && !worst && !arranged)
+        bad_.add(value("ISEED").pos,
+                 "ISEED = " + value_text(value("ISEED")) +
+                     " has no effect without Monte Carlo samples (NMC = 0); allowed NMC > 0, "
+                     "IWORST = 1 or IARR = 1 with ISEED, or no ISEED");
     const bool swept_sigmaf = sweep_ && *sweep_ == "SIGMAF";
     if (*nmc_ > 0 && !swept_sigmaf && !given_bad_.count("SIGMAF") && real("SIGMAF") == 0.0)
         bad_.add(value("NMC").pos,
                  "NMC = " + std::to_string(*nmc_) +
                      " with SIGMAF = 0 draws the tuned rotor every time; "
                      "allowed SIGMAF > 0 with NMC > 0, or SWEEP = 'SIGMAF'");
-    const bool worst = has("IWORST") && integer("IWORST") == 1;  // SIGMAF bounds the search
     if (*nmc_ == 0 && has("SIGMAF") && !worst)
         bad_.add(value("SIGMAF").pos,
                  "SIGMAF = " + real_text(real("SIGMAF")) +
@@ -375,6 +409,7 @@ Case Builder::build()
     if (!given_bad_.count("SWEEP")) sweep_ = has("SWEEP") ? upper_trim(value("SWEEP").s) : "";
     check_blades();
     check_required();
+    check_no_effect();
     if (sweep_ && !sweep_->empty()) check_sweep();
     check_studies();
     check_blade_model();

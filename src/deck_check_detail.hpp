@@ -40,5 +40,15 @@ bool check_value(const GivenValue& g, Violations& bad);
 // for ON = value.
 bool required_now(const char* rule, const std::string& on, long long value);
 
+// Whether the condition "ON=v", "ON>v" or "ON in a,b" holds for ON = value.
+bool condition_holds(const std::string& condition, const std::string& on, long long value);
+
+// The condition on IAERO or IMECH under which dv does something (its `used`,
+// else its rule's "required if IAERO..." or "IMECH..."); null when none.
+const char* used_when(const DeckVariable& dv);
+
+// "IMECH in 1,2" -> "IMECH = 1 or 2", "IAERO>0" -> "IAERO > 0".
+std::string condition_text(const std::string& condition);
+
 }  // namespace deck_detail
 }  // namespace mistflut

@@ -41,12 +41,6 @@ bool replaced_by_strips(const std::string& name)
 void Builder::check_strip_model()
 {
     if (!iblade_) return;
-    auto first_given = [&](const std::string& v) -> const GivenValue* {
-        if (has(v)) return scalar_.at(v);
-        if (const GivenValue* g = first_of(v)) return g;
-        const auto it = mat_.find(v);
-        return it == mat_.end() || it->second.empty() ? nullptr : it->second.begin()->second;
-    };
     if (*iblade_ != 3) {
         for (const char* v : strip_own)
             if (const GivenValue* g = first_given(v))

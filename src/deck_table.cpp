@@ -33,6 +33,7 @@ constexpr Range rfreq_range{0, 20, false, true};
 
 const char* const required_aero1 = "required if IAERO=1";
 const char* const required_ring = "required if IMECH in 1,2";
+const char* const used_ring = "IMECH in 1,2";  // the ring's optional inputs
 const char* const strip_rule = "IBLADE=3 with IAERO=1";
 const char* const strip_scale_rule = "IBLADE=3 with IAERO in 1,3";
 const char* const strip_supplied = "IBLADE=3 with IAERO=3";
@@ -125,7 +126,8 @@ const std::vector<DeckVariable> table = {
      true,
      "deg",
      "stagger from the tangential plane, as the report (xi = 90 - STAGGR)"},
-    {"MACH", Type::Real, 0, 0, nullptr, {0, 1, true, false}, true, "", "relative Mach number M"},
+    {"MACH", Type::Real, 0, 0, nullptr, {0, 1, true, false}, true, "", "relative Mach number M",
+     "IAERO=1"},
     {"RFREQ", Type::Real, 0, none, "required if IAERO>0", rfreq_range, true, "",
      "reduced frequency lam = w c/U on the full chord"},
     {"ETA", Type::Real, 0, none, "required if IAERO in 1,3", closed(0, 1), true, "",
@@ -182,15 +184,15 @@ const std::vector<DeckVariable> table = {
     {"RMASS", Type::Real, 0, none, required_ring, positive, false, "kg/rad",
      "ring mass per radian m"},
     {"KSUPP", Type::Real, 0, 0, nullptr, at_least(0), false, "N/m/rad",
-     "foundation stiffness per radian k"},
+     "foundation stiffness per radian k", used_ring},
     {"KBLADE", Type::Real, 0, none, required_ring, positive, false, "N m/rad",
      "reference blade torsional stiffness K0 = J0 w0^2"},
     {"FRING", Type::Real, 0, none, "FREF", positive, false, "Hz",
-     "frequency at which the ring is characterised"},
+     "frequency at which the ring is characterised", used_ring},
     {"NHARM", Type::Integer, 0, 0, nullptr, closed(0, 1000000), false, "",
-     "ring harmonics summed (0: N for IMECH=1, to convergence for IMECH=2)"},
+     "ring harmonics summed (0: N for IMECH=1, to convergence for IMECH=2)", used_ring},
     {"ASUP", Type::Real, 2, 0, nullptr, any_finite, false, "",
-     "supplied dimensionless support compliance K0 a^s_kl (IMECH=3: at least one)"},
+     "supplied dimensionless support compliance K0 a^s_kl (IMECH=3: at least one)", "IMECH=3"},
     {"FND", Type::Real, 1, none, "required if IMECH=4", positive, false, "Hz",
      "tuned system frequency of the torsion family with nd nodal diameters, nd = 0..N/2 "
      "(all N/2+1)"},

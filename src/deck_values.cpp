@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 
 namespace mistflut {
 
@@ -88,9 +89,40 @@ bool check_value(const GivenValue& g, Violations& bad)
 
 bool required_now(const char* rule, const std::string& on, long long value)
 {
-    const std::string head = "required if " + on, r = rule;
+    const std::string head = "required if ", r = rule;
     if (r.compare(0, head.size(), head) != 0) return false;
-    const std::string cond = r.substr(head.size());
+    return condition_holds(r.substr(head.size()), on, value);
+}
+
+const char* used_when(const DeckVariable& dv)
+{
+    if (dv.used) return dv.used;
+    if (!dv.rule) return nullptr;
+    for (const char* on : {"required if IAERO", "required if IMECH"})
+        if (std::string(dv.rule).compare(0, std::strlen(on), on) == 0)
+            return dv.rule + std::strlen("required if ");
+    return nullptr;
+}
+
+std::string condition_text(const std::string& condition)
+{
+    const std::size_t in = condition.find(" in ");
+    if (in != std::string::npos) {
+        std::string list = condition.substr(in + 4);
+        const std::size_t last = list.rfind(',');
+        if (last != std::string::npos) list.replace(last, 1, " or ");
+        for (std::size_t c = list.find(','); c != std::string::npos; c = list.find(',', c + 2))
+            list.replace(c, 1, ", ");
+        return condition.substr(0, in) + " = " + list;
+    }
+    const std::size_t op = condition.find_first_of("=>");
+    return condition.substr(0, op) + " " + condition[op] + " " + condition.substr(op + 1);
+}
+
+bool condition_holds(const std::string& condition, const std::string& on, long long value)
+{
+    if (condition.compare(0, on.size(), on) != 0) return false;
+    const std::string cond = condition.substr(on.size());
     if (cond[0] == '>') return value > std::stoll(cond.substr(1));
     if (cond[0] == '=') return value == std::stoll(cond.substr(1));
     if (cond.compare(0, 4, " in ") != 0) return false;

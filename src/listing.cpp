@@ -13,6 +13,7 @@
 #include "listing_sections.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -80,14 +81,39 @@ std::string fortran_e(double v, int w, int d)
     return fit(printf_string("%.*E", d, v), w);
 }
 
-std::string listing_banner(const std::string& version)
+std::string spread_f(double v, std::size_t n, int w, int d)
 {
+    if (n < 2) return printf_string("%*s", w, "UNDEFINED");
+    return fortran_f(v, w, d);
+}
+
+std::string samples_text(long long n) { return printf_string("%lld SAMPLE%s", n, n == 1 ? "" : "S"); }
+
+std::string undefined_note(std::size_t n)
+{
+    return n < 2 ? " (" + samples_text(static_cast<long long>(n)) + ")" : "";
+}
+
+std::string listing_banner(const std::string& version, const std::vector<Case>& cases)
+{
+    // The supports the cases use, each once in case order, in the table's words.
+    std::vector<int> imech;
+    for (const Case& c : cases)
+        if (std::find(imech.begin(), imech.end(), c.imech) == imech.end())
+            imech.push_back(c.imech);
+    std::string support;
+    for (int v : imech)
+        support += (support.empty() ? "" : "; ") + choice_text(*find_deck_variable("IMECH"), v);
+    for (char& ch : support) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    const std::string aero = " AERODYNAMICS: SMITH'S SUBSONIC CASCADE THEORY.";
+    const std::string rest = "  SUPPORT: " + (support.empty() ? "NONE" : support) +
+        ".  EIGENVALUES: LAPACK ZGEEV.\n";
     std::string s = rule('=');
     s += " MISTFLUT " + version +
         "   BLADE TORSIONAL FLUTTER OF A MISTUNED ROTOR"
         " (SRINIVASAN, SRIDHAR, LABARRE, NASA CONTRACT NAS3-21603, 1980)\n";
-    s += " AERODYNAMICS: SMITH'S SUBSONIC CASCADE THEORY.  SUPPORT: SHROUD RING ON AN ELASTIC"
-         " FOUNDATION.  EIGENVALUES: LAPACK ZGEEV.\n";
+    const bool wrap = aero.size() + rest.size() - 1 > static_cast<std::size_t>(page_width);
+    s += wrap ? aero + "\n" + rest.substr(1) : aero + rest;
     s += rule('=');
     return s;
 }
@@ -272,15 +298,18 @@ static std::string monte_carlo_section(const Case& c, const MonteCarloResult& m)
 {
     std::string s = heading("MONTE CARLO MISTUNING");
     s += printf_string(
-        "  NMC = %d SAMPLES, SIGMAF = %s (STD OF W_K/W0 - 1, NORMAL),"
+        "  NMC = %s, SIGMAF = %s (STD OF W_K/W0 - 1, NORMAL),"
         " ISEED = %lld\n",
-        c.nmc, fortran_f(c.sigmaf, 10, 6).c_str(), c.iseed);
+        samples_text(c.nmc).c_str(), fortran_f(c.sigmaf, 10, 6).c_str(), c.iseed);
     s += "  GENERATOR: MT19937_64 PER SAMPLE, SEED SPLITMIX64(SPLITMIX64(ISEED)+SAMPLE),"
          " BOX-MULLER NORMALS\n";
     s += "  LEAST DAMPING MIN IM P OVER THE SAMPLES\n";
-    s += printf_string("    MEAN %s   STD DEV %s   STD ERROR OF THE MEAN %s\n",
-                       fortran_f(m.mean, 11, 6).c_str(), fortran_f(m.stddev, 11, 6).c_str(),
-                       fortran_f(m.stderr_mean, 11, 6).c_str());
+    const std::size_t n_samples = m.samples.size();
+    s += printf_string("    MEAN %s   STD DEV %s   STD ERROR OF THE MEAN %s%s\n",
+                       fortran_f(m.mean, 11, 6).c_str(),
+                       spread_f(m.stddev, n_samples, 11, 6).c_str(),
+                       spread_f(m.stderr_mean, n_samples, 11, 6).c_str(),
+                       undefined_note(n_samples).c_str());
     s += printf_string(
         "    PERCENTILES  5: %s   50: %s   95: %s   (LINEAR BETWEEN ORDER"
         " STATISTICS)\n",
@@ -289,14 +318,14 @@ static std::string monte_carlo_section(const Case& c, const MonteCarloResult& m)
     const int n = static_cast<int>(m.samples.size());
     if (m.unstable == 0)
         s += printf_string(
-            "  PROBABILITY OF FLUTTER (MIN IM P < 0): 0 OF %d SAMPLES, AT MOST %s"
+            "  PROBABILITY OF FLUTTER (MIN IM P < 0): 0 OF %s, AT MOST %s"
             " (UPPER END OF THE 95 %% WILSON SCORE INTERVAL)\n",
-            n, fortran_e(m.flutter_interval.upper, 10, 3).c_str());
+            samples_text(n).c_str(), fortran_e(m.flutter_interval.upper, 10, 3).c_str());
     else
         s += printf_string(
-            "  PROBABILITY OF FLUTTER (MIN IM P < 0): %d OF %d SAMPLES = %s,"
+            "  PROBABILITY OF FLUTTER (MIN IM P < 0): %d OF %s = %s,"
             " 95 %% WILSON SCORE INTERVAL %s TO %s\n",
-            m.unstable, n, fortran_f(m.flutter_probability, 6, 4).c_str(),
+            m.unstable, samples_text(n).c_str(), fortran_f(m.flutter_probability, 6, 4).c_str(),
             fortran_e(m.flutter_interval.lower, 10, 3).c_str(),
             fortran_e(m.flutter_interval.upper, 10, 3).c_str());
     s += least_line("TUNED (GAMMA = 0)", m.tuned);

@@ -8,11 +8,13 @@
 #include "studies.hpp"
 
 #include <string>
+#include <vector>
 
 namespace mistflut {
 
-// Banner printed once at the top of a listing.
-std::string listing_banner(const std::string& version);
+// Banner printed once at the top of a listing; its SUPPORT names the IMECH
+// of the cases (each once, in the table's words: NO MECHANICAL COUPLING, ...).
+std::string listing_banner(const std::string& version, const std::vector<Case>& cases);
 
 // The whole listing section of one case. Throws NumericalFailure if a value
 // to be printed is not finite.
@@ -29,5 +31,15 @@ std::string studies_listing(const Case& c, const Studies& st);
 // when it does not fit. Values that round to zero print without a sign.
 std::string fortran_f(double v, int w, int d);
 std::string fortran_e(double v, int w, int d);
+
+// A spread of n samples (std dev, std error of the mean) as fortran_f, or
+// "UNDEFINED" right-justified in the w columns when n < 2 leaves it undefined.
+std::string spread_f(double v, std::size_t n, int w, int d);
+
+// "1 SAMPLE", "400 SAMPLES".
+std::string samples_text(long long n);
+
+// " (1 SAMPLE)" after a line whose spreads spread_f left UNDEFINED; else "".
+std::string undefined_note(std::size_t n);
 
 }  // namespace mistflut

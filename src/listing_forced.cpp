@@ -163,11 +163,12 @@ std::string monte_carlo_section(const Case& c, const ForcedMonteCarlo& m)
 {
     std::string s = heading("FORCED RESPONSE MONTE CARLO");
     s += printf_string(
-        "  NMC = %d SAMPLES, SIGMAF = %s, ISEED = %lld (THE STREAMS OF THE MONTE CARLO"
+        "  NMC = %s, SIGMAF = %s, ISEED = %lld (THE STREAMS OF THE MONTE CARLO"
         " MISTUNING)\n",
-        c.nmc, ff(c.sigmaf, 10, 6).c_str(), c.iseed);
-    s += printf_string("  AMPLIFICATION FACTOR: MEAN %s   STD DEV %s\n", ff(m.mean, 10, 6).c_str(),
-                       ff(m.stddev, 10, 6).c_str());
+        samples_text(c.nmc).c_str(), ff(c.sigmaf, 10, 6).c_str(), c.iseed);
+    s += printf_string("  AMPLIFICATION FACTOR: MEAN %s   STD DEV %s%s\n", ff(m.mean, 10, 6).c_str(),
+                       spread_f(m.stddev, m.samples.size(), 10, 6).c_str(),
+                       undefined_note(m.samples.size()).c_str());
     for (const PercentileEstimate& p : m.percentiles)
         s += printf_string("    PERCENTILE %2d: %s   95 %% INTERVAL %s TO %s (ORDER STATISTICS)\n",
                            static_cast<int>(std::lround(100 * p.q)), ff(p.value, 10, 6).c_str(),
@@ -179,9 +180,9 @@ std::string monte_carlo_section(const Case& c, const ForcedMonteCarlo& m)
                        ff(big.freq_hz, 14, 6).c_str(),
                        ff(big.af / whitehead_bound(c.nblade), 8, 4).c_str());
     s += printf_string(
-        "  PROBABILITY OF AF > AFLIM = %s: %lld OF %d SAMPLES = %s, 95 %% WILSON SCORE"
+        "  PROBABILITY OF AF > AFLIM = %s: %lld OF %s = %s, 95 %% WILSON SCORE"
         " INTERVAL %s TO %s\n",
-        ff(c.aflim, 8, 4).c_str(), m.exceeding, c.nmc, ff(m.exceed_probability, 6, 4).c_str(),
+        ff(c.aflim, 8, 4).c_str(), m.exceeding, samples_text(c.nmc).c_str(), ff(m.exceed_probability, 6, 4).c_str(),
         fe(m.exceed_interval.lower, 10, 3).c_str(), fe(m.exceed_interval.upper, 10, 3).c_str());
     return s;
 }

@@ -281,11 +281,12 @@ std::vector<CaseOutput> compute(const RunOptions& opt, std::vector<Case>& cases,
 // The listing, and every file of the run: path -> content. The CSV tables of
 // each case go to --csv and to --plot (where the scripts read them); scripts
 // receives the plot scripts' names, in case order.
-std::string build_outputs(const RunOptions& opt, const std::vector<CaseOutput>& outputs,
+std::string build_outputs(const RunOptions& opt, const std::vector<Case>& cases,
+                          const std::vector<CaseOutput>& outputs,
                           std::map<std::string, std::string>& files,
                           std::vector<std::string>& scripts)
 {
-    std::string listing = listing_banner(opt.version);
+    std::string listing = listing_banner(opt.version, cases);
     for (const CaseOutput& o : outputs) {
         listing += o.listing;
         for (std::size_t k = 0; k < o.tables.size(); ++k) {
@@ -437,7 +438,7 @@ int run_or_throw(const RunOptions& opt, ProgressReporter* progress, std::vector<
 
     std::map<std::string, std::string> files;
     std::vector<std::string> scripts;
-    const std::string listing = build_outputs(opt, outputs, files, scripts);
+    const std::string listing = build_outputs(opt, cases, outputs, files, scripts);
     for (const auto& f : files) refuse_input(f.first, inputs);
     const std::vector<std::string> pictures = pictures_of(opt.plot_dir, scripts);
     for (const std::string& p : pictures) refuse_input(p, inputs);

@@ -245,14 +245,14 @@ TEST(Deck, Tp125BothForms)
         "       IMECH = 2, EIRING = 8863.7, RRING = 0.5, RGYR = 0.02345, RMASS = 0.13934,\n"
         "       KSUPP = 139.931, KBLADE = 5.0E4, FRING = 1100., NHARM = 200,\n"
         "       SWEEP = 'mach', SWFROM = 0.78, SWTO = 0.81, NSWEEP = 7, ISEED = 12345,\n"
-        "       ICONV = 1, ATOL = 1.0D-9\n $END\n";
+        "       ICONV = 1, ATOL = 1.0D-9, SIGMAF = 0.01, NMC = 10\n $END\n";
     // Control card: NBLADE, IAERO blank (1), NCOLL, ICONV, IMECH, NHARM, five
     // blank fields (ITERF, IVEC, IFREQ, NKCARD, NACARD), ATOL in columns 56-65.
     const std::string cd = "TP125 TIP SECTION, 38 BLADES\n" + i5(38) + blank(5) + i5(4) + i5(1) +
         i5(2) + i5(200) + blank(25) + f("1.0D-9") + "\n" + f("0.8134") + f("29.75") + f("0.795") +
         f("1.79") + f("0.44") + f("0.76") + f("1098.") + "\n" + f("8863.7") + f("0.5") +
         f("0.02345") + f("0.13934") + f("139.931") + f("5.0E4") + f("1100.") + "\n" + "   mach   " +
-        f("0.78") + f("0.81") + f("7") + blank(20) + f("12345") + "\n";
+        f("0.78") + f("0.81") + f("7") + f("0.01") + f("10") + f("12345") + "\n";
     const Case a = one(nl), b = one(cd);
     expect_same(a, b);
     EXPECT_EQ(a.nblade, 38);
@@ -266,7 +266,8 @@ TEST(Deck, Tp125BothForms)
     EXPECT_EQ(a.sweep, "MACH");  // docs/deck.md SWEEP: a name, upper-cased
     EXPECT_EQ(a.nsweep, 7);
     EXPECT_EQ(a.atol, 1e-9);
-    EXPECT_EQ(a.iseed, 12345);
+    EXPECT_EQ(a.iseed, 12345);  // with NMC > 0: ISEED alone would do nothing
+    EXPECT_EQ(a.nmc, 10);
 }
 
 // Supplied coefficients and support compliance in both forms: IAERO = 2

@@ -64,7 +64,7 @@ TEST(Listing, ReferenceListingsFitTheLinePrinterPage)
     for (const std::string& path : decks) {
         for (const Case& c : read_deck(slurp(path), path, 1)) {
             const CaseResult r = analyse_case(c);
-            const std::string text = listing_banner("0.0.0") + case_listing(c, r) +
+            const std::string text = listing_banner("0.0.0", {c}) + case_listing(c, r) +
                 studies_listing(c, run_studies(c, r, 2));
             std::istringstream lines(text);
             std::string line;
