@@ -87,7 +87,10 @@ std::string spread_f(double v, std::size_t n, int w, int d)
     return fortran_f(v, w, d);
 }
 
-std::string samples_text(long long n) { return printf_string("%lld SAMPLE%s", n, n == 1 ? "" : "S"); }
+std::string samples_text(long long n)
+{
+    return printf_string("%lld SAMPLE%s", n, n == 1 ? "" : "S");
+}
 
 std::string undefined_note(std::size_t n)
 {
@@ -99,8 +102,7 @@ std::string listing_banner(const std::string& version, const std::vector<Case>& 
     // The supports the cases use, each once in case order, in the table's words.
     std::vector<int> imech;
     for (const Case& c : cases)
-        if (std::find(imech.begin(), imech.end(), c.imech) == imech.end())
-            imech.push_back(c.imech);
+        if (std::find(imech.begin(), imech.end(), c.imech) == imech.end()) imech.push_back(c.imech);
     std::string support;
     for (int v : imech)
         support += (support.empty() ? "" : "; ") + choice_text(*find_deck_variable("IMECH"), v);
@@ -305,11 +307,10 @@ static std::string monte_carlo_section(const Case& c, const MonteCarloResult& m)
          " BOX-MULLER NORMALS\n";
     s += "  LEAST DAMPING MIN IM P OVER THE SAMPLES\n";
     const std::size_t n_samples = m.samples.size();
-    s += printf_string("    MEAN %s   STD DEV %s   STD ERROR OF THE MEAN %s%s\n",
-                       fortran_f(m.mean, 11, 6).c_str(),
-                       spread_f(m.stddev, n_samples, 11, 6).c_str(),
-                       spread_f(m.stderr_mean, n_samples, 11, 6).c_str(),
-                       undefined_note(n_samples).c_str());
+    s += printf_string(
+        "    MEAN %s   STD DEV %s   STD ERROR OF THE MEAN %s%s\n", fortran_f(m.mean, 11, 6).c_str(),
+        spread_f(m.stddev, n_samples, 11, 6).c_str(),
+        spread_f(m.stderr_mean, n_samples, 11, 6).c_str(), undefined_note(n_samples).c_str());
     s += printf_string(
         "    PERCENTILES  5: %s   50: %s   95: %s   (LINEAR BETWEEN ORDER"
         " STATISTICS)\n",

@@ -166,7 +166,8 @@ std::string monte_carlo_section(const Case& c, const ForcedMonteCarlo& m)
         "  NMC = %s, SIGMAF = %s, ISEED = %lld (THE STREAMS OF THE MONTE CARLO"
         " MISTUNING)\n",
         samples_text(c.nmc).c_str(), ff(c.sigmaf, 10, 6).c_str(), c.iseed);
-    s += printf_string("  AMPLIFICATION FACTOR: MEAN %s   STD DEV %s%s\n", ff(m.mean, 10, 6).c_str(),
+    s += printf_string("  AMPLIFICATION FACTOR: MEAN %s   STD DEV %s%s\n",
+                       ff(m.mean, 10, 6).c_str(),
                        spread_f(m.stddev, m.samples.size(), 10, 6).c_str(),
                        undefined_note(m.samples.size()).c_str());
     for (const PercentileEstimate& p : m.percentiles)
@@ -182,8 +183,9 @@ std::string monte_carlo_section(const Case& c, const ForcedMonteCarlo& m)
     s += printf_string(
         "  PROBABILITY OF AF > AFLIM = %s: %lld OF %s = %s, 95 %% WILSON SCORE"
         " INTERVAL %s TO %s\n",
-        ff(c.aflim, 8, 4).c_str(), m.exceeding, samples_text(c.nmc).c_str(), ff(m.exceed_probability, 6, 4).c_str(),
-        fe(m.exceed_interval.lower, 10, 3).c_str(), fe(m.exceed_interval.upper, 10, 3).c_str());
+        ff(c.aflim, 8, 4).c_str(), m.exceeding, samples_text(c.nmc).c_str(),
+        ff(m.exceed_probability, 6, 4).c_str(), fe(m.exceed_interval.lower, 10, 3).c_str(),
+        fe(m.exceed_interval.upper, 10, 3).c_str());
     return s;
 }
 

@@ -5,10 +5,12 @@
 #include "deck_test_util.hpp"
 
 #include "deck.hpp"
+#include "deck_check_detail.hpp"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -145,6 +147,31 @@ TEST(Deck, ReferenceTableIsTheCodes)
     EXPECT_EQ(doc.substr(b + begin.size(), e - b - begin.size()), mistflut::deck_reference_table())
         << "the code's table:\n"
         << mistflut::deck_reference_table();
+}
+
+// Expected: docs/deck.md's "does not use" rule names exactly the variables
+// whose row says, through used_when, which IAERO or IMECH uses them (the
+// builder's check_no_effect reads the same rows), so the list cannot drift.
+TEST(Deck, NoEffectListIsTheTables)
+{
+    std::ifstream in(std::string(MF_SOURCE_DIR) + "/docs/deck.md");
+    ASSERT_TRUE(in) << "docs/deck.md";
+    std::ostringstream text;
+    text << in.rdbuf();
+    const std::string doc = text.str();
+    const std::size_t b = doc.find("* A variable the case's IAERO or IMECH does not use");
+    ASSERT_NE(b, std::string::npos);
+    const std::string rule = doc.substr(b, doc.find("\n* ", b + 1) - b);
+    std::set<std::string> listed, table;
+    for (std::size_t at = rule.find('`'); at != std::string::npos; at = rule.find('`', at + 1)) {
+        const std::size_t e = rule.find('`', at + 1);
+        const std::string name = rule.substr(at + 1, e - at - 1);
+        if (mistflut::find_deck_variable(name)) listed.insert(name);
+        at = e;
+    }
+    for (const mistflut::DeckVariable& v : mistflut::deck_variables())
+        if (mistflut::deck_detail::used_when(v)) table.insert(v.name);
+    EXPECT_EQ(listed, table);
 }
 
 // Expected: the table's defaults are what the builder applies: a case giving

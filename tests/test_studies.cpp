@@ -394,3 +394,28 @@ TEST(MonteCarlo, NoFlutterIn5000GivesTheUpperBound)
     EXPECT_NE(text.find("0 OF 5000 SAMPLES, AT MOST  7.677E-04"), std::string::npos) << text;
     EXPECT_EQ(text.find("+-"), std::string::npos);
 }
+
+// Expected: with NMC = 1 the sample standard deviation (divisor n - 1 = 0) and
+// the standard error of the mean are undefined, so the listing prints
+// UNDEFINED in their 11 columns and says "(1 SAMPLE)" instead of 0.000000;
+// the mean is the one sample's least damping, printed as with more samples.
+TEST(MonteCarlo, OneSampleHasNoSpread)
+{
+    Case c = cmeta_case();
+    c.nmc = 1;
+    c.sigmaf = 0.002;
+    const CaseResult base = analyse_case(c);
+    Studies st;
+    st.have_monte_carlo = true;
+    st.monte_carlo = monte_carlo(c, base, 2);
+    ASSERT_EQ(st.monte_carlo.samples.size(), 1u);
+    const std::string text = studies_listing(c, st);
+    const std::string mean = fortran_f(st.monte_carlo.samples[0].min_damping, 11, 6);
+    EXPECT_NE(text.find("    MEAN " + mean +
+                        "   STD DEV   UNDEFINED   STD ERROR OF THE MEAN   UNDEFINED (1 SAMPLE)\n"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("NMC = 1 SAMPLE,"), std::string::npos) << text;
+    EXPECT_NE(text.find(" OF 1 SAMPLE"), std::string::npos) << text;
+    EXPECT_EQ(text.find(" 1 SAMPLES"), std::string::npos) << text;
+}
