@@ -129,17 +129,23 @@ TEST(Deck, BadDeckCatalogue)
 
 // ---- One table: the reference document, --help and --ncoll ----
 
+// The text of docs/deck.md ("" when it cannot be read).
+static std::string deck_md()
+{
+    std::ifstream in(std::string(MF_SOURCE_DIR) + "/docs/deck.md");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
 // Expected: docs/deck.md's variable table (between its two markers) is the
 // table of the code, character for character (issue 13: one source of truth;
 // the document is checked against the code). On failure the code's table is
 // printed to paste into docs/deck.md.
 TEST(Deck, ReferenceTableIsTheCodes)
 {
-    std::ifstream in(std::string(MF_SOURCE_DIR) + "/docs/deck.md");
-    ASSERT_TRUE(in) << "docs/deck.md";
-    std::ostringstream text;
-    text << in.rdbuf();
-    const std::string doc = text.str();
+    const std::string doc = deck_md();
+    ASSERT_FALSE(doc.empty()) << "docs/deck.md";
     const std::string begin = "<!-- deck table begin -->\n", end = "<!-- deck table end -->";
     const std::size_t b = doc.find(begin), e = doc.find(end);
     ASSERT_NE(b, std::string::npos);
@@ -154,11 +160,8 @@ TEST(Deck, ReferenceTableIsTheCodes)
 // builder's check_no_effect reads the same rows), so the list cannot drift.
 TEST(Deck, NoEffectListIsTheTables)
 {
-    std::ifstream in(std::string(MF_SOURCE_DIR) + "/docs/deck.md");
-    ASSERT_TRUE(in) << "docs/deck.md";
-    std::ostringstream text;
-    text << in.rdbuf();
-    const std::string doc = text.str();
+    const std::string doc = deck_md();
+    ASSERT_FALSE(doc.empty()) << "docs/deck.md";
     const std::size_t b = doc.find("* A variable the case's IAERO or IMECH does not use");
     ASSERT_NE(b, std::string::npos);
     const std::string rule = doc.substr(b, doc.find("\n* ", b + 1) - b);

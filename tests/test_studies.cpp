@@ -375,6 +375,15 @@ TEST(MonteCarlo, SummaryIsTheStatisticsOfItsSamples)
     EXPECT_EQ(mc.unstable, unstable);
 }
 
+// The Monte Carlo study of c alone (two threads), as the listing takes it.
+static Studies monte_carlo_studies(const Case& c)
+{
+    Studies st;
+    st.have_monte_carlo = true;
+    st.monte_carlo = monte_carlo(c, analyse_case(c), 2);
+    return st;
+}
+
 // Expected: a case that never flutters (blade loss factor 0.05 against
 // aerodynamic damping of order 0.01) run with 5000 samples: 0 of 5000, and
 // the listing gives the upper end of the 95 % Wilson interval,
@@ -385,10 +394,7 @@ TEST(MonteCarlo, NoFlutterIn5000GivesTheUpperBound)
     c.dpi.assign(c.nblade, 0.05);
     c.nmc = 5000;
     c.sigmaf = 0.002;
-    const CaseResult base = analyse_case(c);
-    Studies st;
-    st.have_monte_carlo = true;
-    st.monte_carlo = monte_carlo(c, base, 2);
+    const Studies st = monte_carlo_studies(c);
     ASSERT_EQ(st.monte_carlo.unstable, 0);
     const std::string text = studies_listing(c, st);
     EXPECT_NE(text.find("0 OF 5000 SAMPLES, AT MOST  7.677E-04"), std::string::npos) << text;
@@ -404,10 +410,7 @@ TEST(MonteCarlo, OneSampleHasNoSpread)
     Case c = cmeta_case();
     c.nmc = 1;
     c.sigmaf = 0.002;
-    const CaseResult base = analyse_case(c);
-    Studies st;
-    st.have_monte_carlo = true;
-    st.monte_carlo = monte_carlo(c, base, 2);
+    const Studies st = monte_carlo_studies(c);
     ASSERT_EQ(st.monte_carlo.samples.size(), 1u);
     const std::string text = studies_listing(c, st);
     const std::string mean = fortran_f(st.monte_carlo.samples[0].min_damping, 11, 6);
