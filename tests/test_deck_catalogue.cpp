@@ -5,10 +5,12 @@
 #include "deck_test_util.hpp"
 
 #include "deck.hpp"
+#include "deck_check_detail.hpp"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -127,17 +129,23 @@ TEST(Deck, BadDeckCatalogue)
 
 // ---- One table: the reference document, --help and --ncoll ----
 
+// The text of docs/deck.md ("" when it cannot be read).
+static std::string deck_md()
+{
+    std::ifstream in(std::string(MF_SOURCE_DIR) + "/docs/deck.md");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
 // Expected: docs/deck.md's variable table (between its two markers) is the
 // table of the code, character for character (issue 13: one source of truth;
 // the document is checked against the code). On failure the code's table is
 // printed to paste into docs/deck.md.
 TEST(Deck, ReferenceTableIsTheCodes)
 {
-    std::ifstream in(std::string(MF_SOURCE_DIR) + "/docs/deck.md");
-    ASSERT_TRUE(in) << "docs/deck.md";
-    std::ostringstream text;
-    text << in.rdbuf();
-    const std::string doc = text.str();
+    const std::string doc = deck_md();
+    ASSERT_FALSE(doc.empty()) << "docs/deck.md";
     const std::string begin = "<!-- deck table begin -->\n", end = "<!-- deck table end -->";
     const std::size_t b = doc.find(begin), e = doc.find(end);
     ASSERT_NE(b, std::string::npos);
@@ -145,6 +153,28 @@ TEST(Deck, ReferenceTableIsTheCodes)
     EXPECT_EQ(doc.substr(b + begin.size(), e - b - begin.size()), mistflut::deck_reference_table())
         << "the code's table:\n"
         << mistflut::deck_reference_table();
+}
+
+// Expected: docs/deck.md's "does not use" rule names exactly the variables
+// whose row says, through used_when, which IAERO or IMECH uses them (the
+// builder's check_no_effect reads the same rows), so the list cannot drift.
+TEST(Deck, NoEffectListIsTheTables)
+{
+    const std::string doc = deck_md();
+    ASSERT_FALSE(doc.empty()) << "docs/deck.md";
+    const std::size_t b = doc.find("* A variable the case's IAERO or IMECH does not use");
+    ASSERT_NE(b, std::string::npos);
+    const std::string rule = doc.substr(b, doc.find("\n* ", b + 1) - b);
+    std::set<std::string> listed, table;
+    for (std::size_t at = rule.find('`'); at != std::string::npos; at = rule.find('`', at + 1)) {
+        const std::size_t e = rule.find('`', at + 1);
+        const std::string name = rule.substr(at + 1, e - at - 1);
+        if (mistflut::find_deck_variable(name)) listed.insert(name);
+        at = e;
+    }
+    for (const mistflut::DeckVariable& v : mistflut::deck_variables())
+        if (mistflut::deck_detail::used_when(v)) table.insert(v.name);
+    EXPECT_EQ(listed, table);
 }
 
 // Expected: the table's defaults are what the builder applies: a case giving
