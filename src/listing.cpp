@@ -97,18 +97,27 @@ std::string undefined_note(std::size_t n)
     return n < 2 ? " (" + samples_text(static_cast<long long>(n)) + ")" : "";
 }
 
+// The values of a switch the cases use, each once in case order, in the table's words
+// (without their parenthesised variable lists), upper case, "; " between.
+static std::string used_choices(const std::vector<Case>& cases, const char* name, int Case::*field)
+{
+    std::vector<int> seen;
+    for (const Case& c : cases)
+        if (std::find(seen.begin(), seen.end(), c.*field) == seen.end()) seen.push_back(c.*field);
+    std::string s;
+    for (int v : seen) {
+        std::string words = choice_text(*find_deck_variable(name), v);
+        words = words.substr(0, words.find(" ("));
+        s += (s.empty() ? "" : "; ") + words;
+    }
+    for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    return s.empty() ? "NONE" : s;
+}
+
 std::string listing_banner(const std::string& version, const std::vector<Case>& cases)
 {
-    // The supports the cases use, each once in case order, in the table's words.
-    std::vector<int> imech;
-    for (const Case& c : cases)
-        if (std::find(imech.begin(), imech.end(), c.imech) == imech.end()) imech.push_back(c.imech);
-    std::string support;
-    for (int v : imech)
-        support += (support.empty() ? "" : "; ") + choice_text(*find_deck_variable("IMECH"), v);
-    for (char& ch : support) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-    const std::string aero = " AERODYNAMICS: SMITH'S SUBSONIC CASCADE THEORY.";
-    const std::string rest = "  SUPPORT: " + (support.empty() ? "NONE" : support) +
+    const std::string aero = " AERODYNAMICS: " + used_choices(cases, "IAERO", &Case::iaero) + ".";
+    const std::string rest = "  SUPPORT: " + used_choices(cases, "IMECH", &Case::imech) +
         ".  EIGENVALUES: LAPACK ZGEEV.\n";
     std::string s = rule('=');
     s += " MISTFLUT " + version +

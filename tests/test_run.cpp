@@ -529,3 +529,30 @@ TEST(Run, LowestFailingCaseNamedWhereverItFails)
         }
     }
 }
+
+// Expected: the banner names the aerodynamics and the supports the listing's cases use,
+// each once in case order, in the deck table's words (upper case, without the variable
+// lists): a deck of a Smith case, an uncoupled one with the report's ring and a Smith case
+// again reads "SMITH'S CASCADE THEORY; NO AERODYNAMIC COUPLING" and "NO MECHANICAL
+// COUPLING; SHROUD RING, REPORT'S DISCRETISATION"; supplied coefficients are not called
+// Smith's theory. No line passes the 132-column page.
+TEST(Listing, BannerNamesTheModelsTheCasesUse)
+{
+    Case smith, ring, supplied;
+    smith.iaero = 1;
+    ring.iaero = 0;
+    ring.imech = 1;
+    supplied.iaero = 3;
+    const std::string mixed = listing_banner("0.0.0", {smith, ring, smith});
+    EXPECT_NE(mixed.find("AERODYNAMICS: SMITH'S CASCADE THEORY; NO AERODYNAMIC COUPLING."),
+              std::string::npos)
+        << mixed;
+    EXPECT_NE(mixed.find("SUPPORT: NO MECHANICAL COUPLING; SHROUD RING, REPORT'S DISCRETISATION."),
+              std::string::npos)
+        << mixed;
+    const std::string own = listing_banner("0.0.0", {supplied});
+    EXPECT_NE(own.find("AERODYNAMICS: SUPPLIED LE COEFFICIENTS."), std::string::npos) << own;
+    EXPECT_EQ(own.find("SMITH"), std::string::npos) << own;
+    std::istringstream lines(mixed + own);
+    for (std::string line; std::getline(lines, line);) EXPECT_LE(line.size(), 132u) << line;
+}
