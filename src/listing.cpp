@@ -107,7 +107,8 @@ static std::string used_choices(const std::vector<Case>& cases, const char* name
     std::string s;
     for (int v : seen) {
         std::string words = choice_text(*find_deck_variable(name), v);
-        words = words.substr(0, words.find(" ("));
+        const std::size_t list = words.find(" (");
+        if (list != std::string::npos) words.resize(list);
         s += (s.empty() ? "" : "; ") + words;
     }
     for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));

@@ -308,23 +308,10 @@ TEST(ForcedPk, NarrowBandAgreesWithTheReportForm)
 // and the worst-case search (IWORST = 1) finds the same factor.
 TEST(ForcedPk, OneStripTwistModeIsTheTorsionBladeWithHeldSpeed)
 {
-    std::ostringstream g1, g3;
-    g1.precision(17);
-    g3.precision(17);
-    for (int k = 1; k <= 6; ++k) {
-        const double gamma = 0.02 * std::sin(2.1 * k), dpi = 0.004 + 0.0002 * k;
-        g1 << " GAMMA(" << k << ") = " << gamma << ", DPI(" << k << ") = " << dpi << ",";
-        g3 << " GAMMAM(" << k << ",1) = " << gamma << ", DPIM(" << k << ",1) = " << dpi << ",";
-    }
-    const std::string forced =
-        " IPK = 1, IFORCE = 1, EO = 2, NMC = 3, SIGMAF = 0.01, ISEED = 3, IWORST = 1,";
-    const Case torsion = one_case("T\n&CASE NBLADE = 6, FREF = 1000.," +
-                                  std::string(tp125_deck::cascade) + g1.str() + forced +
-                                  " FEXCA = (0.8,0.3) /\n");
-    const Case s = one_case(
-        "S\n&CASE NBLADE = 6, FREF = 1000., IBLADE = 3, NSTRIP = 1, NMODE = 1,"
-        " FMODE = 1000., GMASS = 1., AMODE(1,1) = 1.," +
-        tp125_deck::strip() + g3.str() + forced + " FEXCM(1) = (0.8,0.3) /\n");
+    const tp125_deck::TwistTwins twins = tp125_deck::twist_twins(
+        6, 0.004, " IPK = 1, IFORCE = 1, EO = 2, NMC = 3, SIGMAF = 0.01, ISEED = 3, IWORST = 1,");
+    const Case torsion = one_case(twins.torsion);
+    const Case s = one_case(twins.strip);
     const ForcedStudy a = forced_study(s, analyse_case(s), 1);
     const ForcedStudy b = forced_study(torsion, analyse_case(torsion), 2);
     auto rel = [](double x, double y) { return std::fabs(x - y) / std::fabs(y); };

@@ -68,22 +68,10 @@ void expect_same_study(const ForcedStudy& a, const ForcedStudy& b, double tol)
 // factor ~ 0.004: 1/g ~ 250) and the zgeev backward error (~1e-14): 1e-10.
 TEST(ForcedStrips, PureTwistModeIsTheTorsionBlade)
 {
-    std::ostringstream g1, g3;
-    g1.precision(17);
-    g3.precision(17);
-    for (int k = 1; k <= 12; ++k) {
-        const double gamma = 0.02 * std::sin(2.1 * k), dpi = 0.003 + 0.0002 * k;
-        g1 << " GAMMA(" << k << ") = " << gamma << ", DPI(" << k << ") = " << dpi << ",";
-        g3 << " GAMMAM(" << k << ",1) = " << gamma << ", DPIM(" << k << ",1) = " << dpi << ",";
-    }
-    const std::string forced = " IFORCE = 1, EO = 3, NMC = 4, SIGMAF = 0.01, ISEED = 3,";
-    const Case torsion = one_case("TORSION\n&CASE NBLADE = 12, FREF = 1000.," +
-                                  std::string(tp125_deck::cascade) + g1.str() + forced +
-                                  " FEXCA = (0.8,0.3) /\n");
-    const Case strip = one_case(
-        "STRIP\n&CASE NBLADE = 12, FREF = 1000., IBLADE = 3, NSTRIP = 1,"
-        " NMODE = 1, FMODE = 1000., GMASS = 1., AMODE(1,1) = 1.," +
-        tp125_deck::strip() + g3.str() + forced + " FEXCM(1) = (0.8,0.3) /\n");
+    const tp125_deck::TwistTwins twins = tp125_deck::twist_twins(
+        12, 0.003, " IFORCE = 1, EO = 3, NMC = 4, SIGMAF = 0.01, ISEED = 3,");
+    const Case torsion = one_case(twins.torsion);
+    const Case strip = one_case(twins.strip);
     ASSERT_EQ(strip.fexcm.size(), 1u);
     const ForcedStudy a = forced_study(strip, analyse_case(strip), 1);
     const ForcedStudy b = forced_study(torsion, analyse_case(torsion), 1);
