@@ -19,6 +19,8 @@ using nml::Pos;
 using nml::Type;
 using nml::Value;
 
+// A variable of the strip model (IBLADE = 3; deck_check_strips.cpp).
+bool strip_variable(const std::string& name);
 // The scalars and arrays IBLADE = 3 replaces by its strips (SOVERC .. AMU,
 // FND; deck_check_strips.cpp): not required, and refused when given.
 bool replaced_by_strips(const std::string& name);

@@ -226,7 +226,8 @@ void Builder::check_no_effect()
         const char* when = used_when(dv);
         const GivenValue* g = when ? first_given(dv.name) : nullptr;
         if (!g || (iblade_ && *iblade_ == 3 && replaced_by_strips(dv.name))) continue;
-        const std::string on = std::string(when).substr(0, 5);  // IAERO, IMECH
+        if (strip_variable(dv.name) && !(iblade_ && *iblade_ == 3)) continue;  // strips' check
+        const std::string on = std::string(when).substr(0, 5);                 // IAERO, IMECH
         const std::optional<long long>& v = on == "IAERO" ? iaero_ : imech_;
         if (!v || condition_holds(when, on, *v)) continue;
         bad_.add(g->value.pos,

@@ -29,6 +29,13 @@ const char* const not_with_strips[] = {"SOVERC", "STAGGR", "MACH",   "RFREQ",   
 
 }  // namespace
 
+bool strip_variable(const std::string& name)
+{
+    for (const char* v : strip_own)
+        if (name == v) return true;
+    return false;
+}
+
 bool replaced_by_strips(const std::string& name)
 {
     for (const char* v : not_with_strips)
@@ -112,24 +119,14 @@ void Builder::check_strip_model()
                  "; allowed one of " + list + " or blank");
 }
 
-// IBLADE = 3: SCFA .. SCMQ(j,r) for every strip and phase with IAERO = 3,
-// none otherwise.
+// IBLADE = 3: SCFA .. SCMQ(j,r) for every strip and phase with IAERO = 3 (given
+// with another IAERO they do nothing: check_no_effect, from the table's rule).
 void Builder::check_strip_coefficients()
 {
     const bool supplied = iaero_ && *iaero_ == 3;
     for (const char* v : strip_supplied) {
         const auto it = mat_.find(v);
-        if (!supplied) {
-            if (it != mat_.end() && !it->second.empty()) {
-                const GivenValue& g = *it->second.begin()->second;
-                bad_.add(g.value.pos,
-                         said(*find_deck_variable(v), g) +
-                             " has no effect unless IAERO = 3; allowed IAERO = 3 "
-                             "with " +
-                             v + ", or no " + v);
-            }
-            continue;
-        }
+        if (!supplied) continue;  // given without IAERO = 3: check_no_effect
         if (given_bad_.count(v)) continue;
         for (int r = 1; r <= n_; ++r)
             for (int j = 1; j <= counts_.nstrip; ++j)

@@ -101,6 +101,10 @@ const char* used_when(const DeckVariable& dv)
     for (const char* on : {"required if IAERO", "required if IMECH"})
         if (std::string(dv.rule).compare(0, std::strlen(on), on) == 0)
             return dv.rule + std::strlen("required if ");
+    // a strip's input: "IBLADE=3 with IAERO=1" (IBLADE itself is the strips' own check)
+    const char* strips = "IBLADE=3 with ";
+    if (std::string(dv.rule).compare(0, std::strlen(strips), strips) == 0)
+        return dv.rule + std::strlen(strips);
     return nullptr;
 }
 

@@ -111,8 +111,11 @@ TEST(StripsSupplied, DeckRefusesMissingOrMeaninglessCoefficients)
     ASSERT_NE(at, std::string::npos);
     missing.erase(at, missing.find(',', missing.find(')', at + 12) + 1) + 1 - at);
     EXPECT_NE(errors(missing).find("SCMQ(2,3) is missing"), std::string::npos) << errors(missing);
-    EXPECT_NE(errors(deck(false, " SCFA(1,1) = (1.,0.),")).find("has no effect unless IAERO = 3"),
-              std::string::npos);
+    EXPECT_NE(errors(deck(false, " SCFA(1,1) = (1.,0.),"))
+                  .find("SCFA(1,1) = (1,0) has no effect when IAERO = 1; allowed IAERO = 3 with "
+                        "SCFA, or no SCFA"),
+              std::string::npos)
+        << errors(deck(false, " SCFA(1,1) = (1.,0.),"));
     EXPECT_NE(errors(deck(true, " CFA(1) = (1.,0.),")).find("has no effect when IBLADE = 3"),
               std::string::npos);
     EXPECT_NE(errors(deck(true, " IPK = 1,")).find("allowed IPK = 1 with IAERO = 1"),
