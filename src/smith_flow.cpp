@@ -190,22 +190,17 @@ MF_SIMD_CLONES void tail_coefficients(Flow& f, int si)
             for (int d = 1; d <= n - k + 1; ++d)
                 E[n][d] += times(double(k) * f.te[si][k], E[n - k][d - 1]) / double(n);
     for (int side = 0; side < 2; ++side)
-        for (int j = 0; j <= f.jt; ++j)
-            for (int d = 0; d <= j; ++d) {
-                cplx acc = 0.0;
-                for (int k = 0; k <= j - d; ++k) acc += times(f.ta[side][si][k], E[j - k][d]);
-                f.fy[side][si][j][d] = acc;
-            }
-    for (int side = 0; side < 2; ++side)
         for (int d = 0; d <= kTailOrder; ++d)
             for (int j = 0; j < kWeightLanes; ++j) {
-                const bool term = j <= f.jt && d <= j;
-                f.fyr[side][si][d][j] = term ? f.fy[side][si][j][d].real() : 0.0;
-                f.fyi[side][si][d][j] = term ? f.fy[side][si][j][d].imag() : 0.0;
+                cplx acc = 0.0;  // zero where no term: d > j or j > jt
+                if (j <= f.jt && d <= j)
+                    for (int k = 0; k <= j - d; ++k) acc += times(f.ta[side][si][k], E[j - k][d]);
+                f.fyr[side][si][d][j] = acc.real();
+                f.fyi[side][si][d][j] = acc.imag();
             }
 }
 
-// One side and sigma of the tail as polynomials in x: a[j][d] = fy[j][d] yc^d (the
+// One side and sigma of the tail as polynomials in x: a[j][d] = F_j's coefficient d yc^d (the
 // coefficients of F_j in x) and wk[k] = wc^k/k!, w = wc x.
 struct TailInX {
     cplx a[kTailOrder + 1][kTailOrder + 1];
@@ -219,7 +214,7 @@ struct TailInX {
     for (int j = 0; j <= f.jt; ++j) {
         double yd = 1.0;
         for (int d = 0; d <= j; ++d) {
-            t.a[j][d] = f.fy[side][si][j][d] * yd;
+            t.a[j][d] = cplx(f.fyr[side][si][d][j], f.fyi[side][si][d][j]) * yd;
             yd *= f.yc[side];
         }
     }

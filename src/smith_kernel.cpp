@@ -263,8 +263,8 @@ KernelFit fit_kernel(const Flow& f)
                 // with a truncated P the direct sums keep their (large) log part: it is not
                 // subtracted here only to be added back
                 cplx lc;
-                const TailSample* ts = tail ? shared_samples(*tail, f, l, side, i) : nullptr;
-                const cplx r = kernel_regular(f, x, &lc, truncated, ts);
+                const cplx r =
+                    kernel_regular(f, x, &lc, truncated, shared_samples(*tail, f, l, side, i));
                 return r + (lc - k.logc(x)) * std::log(std::abs(x));
             },
             lo, lo + 1.0);

@@ -41,14 +41,6 @@ constexpr double kLimitBeta = 1e-6;
 // the explicit modes nearly cancel Li_j, losing about log10(n1^J) digits.
 constexpr int kDoubleTail = 32;
 
-// Where the tail sums switch method, in |q| = e^{Re w}: below kDirectQ the direct sum
-// (q^N falls by 4 per term, 1e-18 after 30 terms); where the expansion would need a 2 pi i
-// shift (|Im w| >= pi), the direct sum still below kShiftedDirectQ (1e-18 after 40 terms).
-constexpr double kDirectQ = 0.25;
-constexpr double kShiftedDirectQ = 0.35;
-// The direct sums stop when |q^N|^2 falls below this (|q^N| < 1e-18, below rounding).
-constexpr double kDirectStop = 1e-36;
-
 // zeta(n) for every n the polylogarithm expansions use.
 using KernelZeta = ZetaTable<-kLiTerms, kTailOrder + 1>;
 const KernelZeta& zeta();
@@ -76,10 +68,9 @@ struct Flow {
     // tail: [side][sigma] Taylor coefficients in v of A and of eps = |u| - gam
     cplx ta[2][2][kTailOrder + 1];
     cplx te[2][kTailOrder + 1];
-    // F_j(y) = sum_d fy[side][sigma][j][d] y^d, the weight of Li_j in the tail; fyr/fyi the
-    // same transposed, [side][sigma][d][j], real and imaginary parts, zero for j < d and
-    // j > jt (the lanes of weighted_tail)
-    cplx fy[2][2][kTailOrder + 1][kTailOrder + 1];
+    // F_j(y) = sum_d (fyr + i fyi)[side][sigma][d][j] y^d, the weight of Li_j in the tail, as
+    // real and imaginary parts with j the last index (the lanes of weighted_tail), zero for
+    // j < d and j > jt
     double fyr[2][2][kTailOrder + 1][kWeightLanes], fyi[2][2][kTailOrder + 1][kWeightLanes];
     std::vector<int> border;  // indices into modes
     bool near_resonance = false;
@@ -119,16 +110,13 @@ struct TailSample {
     cplx s[kTailOrder + 1];
 };
 TailSample tail_sample(const Flow& f, double x, int si, bool keep_direct_log);
-// S_j = sum_{N >= n1} q^N/N^j, j = 0..J, summed from q^n1 until |q^N| < 1e-18 (at most
-// kDirectMax terms).
-constexpr int kDirectMax = 200;
-void direct_sums(cplx q, int n1, int J, cplx out[]);
 // The tail samples of the kernel fits' points, shared by the phases of one cascade: the key is
 // (s, xi, M, n1, jt, keep_direct_log), the 32 most recently made kept. Without a table
-// (kernel_regular's ts null) the kernel computes the same samples itself: the same bits,
-// so whether a table exists never changes a result. shared_samples gives the two directions at point k of fit level l on side
-// (0: [0, 1], 1: [-1, 0]), building that level on first use; a point the level shares with the
-// one before (l > 0, k % 3 == 1), which the fit never samples, is a logic_error.
+// (kernel_regular's ts null) the kernel computes the same samples itself: the same bits, so
+// whether a table exists never changes a result. shared_samples gives the two directions at
+// point k of fit level l on side (0: [0, 1], 1: [-1, 0]), building that level on first use;
+// a point the level shares with the one before (l > 0, k % 3 == 1), which the fit never
+// samples, is a logic_error.
 class SharedTail;
 std::shared_ptr<SharedTail> shared_tail(const Flow& f, bool keep_direct_log);
 const TailSample* shared_samples(SharedTail& t, const Flow& f, int l, int side, int k);

@@ -1,8 +1,9 @@
 // The part of the kernel's modal tail that the phases of one cascade share (smith_kernel.hpp,
 // docs/theory.md §4.5): at a point x of the blade, q = e^w with w linear in x and fixed by the
-// geometry, and, where the tail is summed directly, the sums S_j = sum_{N >= n1} q^N/N^j. A
-// phase weights them by its own F_j(y) h^-j, so the samples of the kernel fits are tabulated
-// once per geometry and (n1, jt) and read by every phase instead of being summed again.
+// geometry, and the sums S_j = sum_{N >= n1} q^N/N^j, summed directly or from the expansion of
+// Li_j about w = 0. A phase weights them by its own F_j(y) h^-j, so the samples of the kernel
+// fits are tabulated once per geometry and (n1, jt) and read by every phase instead of being
+// summed again.
 #include <array>
 #include <deque>
 #include <map>
@@ -16,6 +17,16 @@ namespace smith_detail {
 
 namespace {
 
+// Where the tail sums switch method, in |q| = e^{Re w}: below kDirectQ the direct sum
+// (q^N falls by 4 per term, 1e-18 after 30 terms); where the expansion would need a 2 pi i
+// shift (|Im w| >= pi), the direct sum still below kShiftedDirectQ (1e-18 after 40 terms).
+constexpr double kDirectQ = 0.25;
+constexpr double kShiftedDirectQ = 0.35;
+// The direct sums stop when |q^N|^2 falls below this (|q^N| < 1e-18, below rounding).
+constexpr double kDirectStop = 1e-36;
+
+// At most this many terms of a direct tail sum.
+constexpr int kDirectMax = 200;
 // Terms of the Li_j expansion for small |w|: until (|w|/(2 pi))^K < e^-kExpansionLog = 8e-20,
 // the long-double rounding (plus two).
 constexpr double kExpansionLog = 44.0;
@@ -28,6 +39,24 @@ void add_log_part(cplx w, double ax, int J, cplx out[])
     for (int j = 1; j <= J; ++j) {
         out[j] += wp * lx;
         wp *= w / double(j);
+    }
+}
+
+// S_j = sum_{N >= n1} q^N/N^j, j = 0..J, summed from q^n1 until |q^N| < 1e-18 (at most
+// kDirectMax terms).
+void direct_sums(cplx q, int n1, int J, cplx out[])
+{
+    for (int j = 0; j <= J; ++j) out[j] = 0.0;
+    cplx qn = std::pow(q, n1);
+    for (int N = n1; N < n1 + kDirectMax; ++N) {
+        double inv = 1.0;
+        const double r = 1.0 / N;
+        for (int j = 0; j <= J; ++j) {
+            out[j] += qn * inv;
+            inv *= r;
+        }
+        if (std::norm(qn) < kDirectStop) break;
+        qn = times(qn, q);
     }
 }
 
@@ -133,22 +162,6 @@ void tail_sums(const Flow& f, cplx q, cplx wraw, double ax, cplx out[kTailOrder 
 }
 
 }  // namespace
-
-void direct_sums(cplx q, int n1, int J, cplx out[])
-{
-    for (int j = 0; j <= J; ++j) out[j] = 0.0;
-    cplx qn = std::pow(q, n1);
-    for (int N = n1; N < n1 + kDirectMax; ++N) {
-        double inv = 1.0;
-        const double r = 1.0 / N;
-        for (int j = 0; j <= J; ++j) {
-            out[j] += qn * inv;
-            inv *= r;
-        }
-        if (std::norm(qn) < kDirectStop) break;
-        qn = times(qn, q);
-    }
-}
 
 TailSample tail_sample(const Flow& f, double x, int si, bool keep_direct_log)
 {
