@@ -188,24 +188,22 @@ void write_all(const std::map<std::string, std::string>& files)
             fail(d.second + ": error: cannot rename the finished file into place");
 }
 
-std::vector<std::string> stale_case_files(const std::string& dir,
-                                          const std::set<std::string>& names)
+std::vector<std::string> case_files(const std::string& dir)
 {
-    std::vector<std::string> stale;
+    std::vector<std::string> names;
     DIR* d = opendir(dir.c_str());
-    if (!d) return stale;
+    if (!d) return names;
     while (const dirent* e = readdir(d)) {
         const std::string name = e->d_name;
         std::size_t k = 4;
         while (k < name.size() && name[k] >= '0' && name[k] <= '9') ++k;
         if (name.compare(0, 4, "case") != 0 || k == 4 || k >= name.size() || name[k] != '_')
             continue;
-        if (names.count(name)) continue;
-        stale.push_back(name);
+        names.push_back(name);
     }
     closedir(d);
-    std::sort(stale.begin(), stale.end());
-    return stale;
+    std::sort(names.begin(), names.end());
+    return names;
 }
 
 }  // namespace mistflut

@@ -7,7 +7,6 @@
 
 #include <iosfwd>
 #include <map>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -60,9 +59,8 @@ void remove_made_dirs(const std::vector<std::string>& made);
 // over it would replace the device (as root) and prove nothing.
 void write_all(const std::map<std::string, std::string>& files);
 
-// The files in dir named like a case's output (caseNN_...) that are not among names (this
-// run's): what an earlier run left there, sorted.
-std::vector<std::string> stale_case_files(const std::string& dir,
-                                          const std::set<std::string>& names);
+// The names of the files in dir named like a case's output (caseNN_...), sorted (none when
+// dir cannot be read).
+std::vector<std::string> case_files(const std::string& dir);
 
 }  // namespace mistflut

@@ -12,8 +12,9 @@
 
 namespace mistflut {
 
-// Banner printed once at the top of a listing; its SUPPORT names the IMECH
-// of the cases (each once, in the table's words: NO MECHANICAL COUPLING, ...).
+// Banner printed once at the top of a listing; its AERODYNAMICS and SUPPORT
+// name the IAERO and IMECH of the cases (each once, in the table's words:
+// SMITH'S CASCADE THEORY, NO MECHANICAL COUPLING, ...).
 std::string listing_banner(const std::string& version, const std::vector<Case>& cases);
 
 // The whole listing section of one case. Throws NumericalFailure if a value

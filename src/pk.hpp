@@ -7,7 +7,7 @@
 #pragma once
 
 #include "analysis.hpp"
-#include "forced_pk.hpp"
+#include "panel_series.hpp"
 
 namespace mistflut {
 

@@ -27,7 +27,6 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <set>
 #include <sstream>
 #include <thread>
 
@@ -318,30 +317,26 @@ std::vector<std::string> pictures_of(const std::string& dir,
 
 // A warning for each output directory holding caseNN_ files this run did not write (an
 // earlier run's, with more cases or other studies): they are left as they were, and a
-// reader of the directory should know which files are this run's.
-void warn_stale_files(const RunOptions& opt, const std::vector<CaseOutput>& outputs,
-                      std::string& messages)
+// reader of the directory should know which files are this run's. written: the run's files
+// (path -> text) and pictures.
+void warn_stale_files(const RunOptions& opt, const std::map<std::string, std::string>& written,
+                      const std::vector<std::string>& pictures, std::string& messages)
 {
-    std::set<std::string> tables, plots;
-    for (const CaseOutput& o : outputs) {
-        tables.insert(o.table_names.begin(), o.table_names.end());
-        for (const std::string& s : o.script_names) {
-            const std::string stem = s.substr(0, s.rfind('.'));
-            plots.insert({s, stem + ".png", stem + ".svg"});
+    for (const std::string* dir : {&opt.csv_dir, &opt.plot_dir}) {
+        if (dir->empty()) continue;
+        std::vector<std::string> stale;
+        for (const std::string& name : case_files(*dir)) {
+            const std::string path = in_dir(*dir, name);
+            if (!written.count(path) &&
+                std::find(pictures.begin(), pictures.end(), path) == pictures.end())
+                stale.push_back(name);
         }
-    }
-    plots.insert(tables.begin(), tables.end());
-    const std::pair<const std::string*, const std::set<std::string>*> dirs[] = {
-        {&opt.csv_dir, &tables}, {&opt.plot_dir, &plots}};
-    for (const auto& d : dirs) {
-        if (d.first->empty()) continue;
-        const std::vector<std::string> stale = stale_case_files(*d.first, *d.second);
         if (stale.empty()) continue;
         std::string names;
         for (std::size_t k = 0; k < stale.size() && k < 5; ++k) names += (k ? ", " : "") + stale[k];
         if (stale.size() > 5) names += " and " + std::to_string(stale.size() - 5) + " more";
-        messages += "mistflut: warning: " + *d.first + " also holds " +
-            std::to_string(stale.size()) + " file" + (stale.size() == 1 ? "" : "s") +
+        messages += "mistflut: warning: " + *dir + " also holds " + std::to_string(stale.size()) +
+            " file" + (stale.size() == 1 ? "" : "s") +
             " this run did not write (an earlier run's), left as they were: " + names + "\n";
     }
 }
@@ -454,7 +449,7 @@ int run_or_throw(const RunOptions& opt, ProgressReporter* progress, std::vector<
         files[opt.listing_path] = listing;
     }
     write_all(files);
-    warn_stale_files(opt, outputs, messages);
+    warn_stale_files(opt, files, pictures, messages);
     made.clear();  // the directories now hold the outputs
     keep_dirs_on_stop();
     std::ostream& out = opt.out ? *opt.out : std::cout;

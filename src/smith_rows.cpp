@@ -34,11 +34,13 @@ inline void tabulated_columns(const std::vector<cplx>* const coef[3], const doub
 
 }  // namespace
 
-// Eight columns at a time (the table's k rows are read once per eight columns, one cache
-// line), then four, then one. Compiled for the baseline and AVX2 (MF_SIMD_CLONES): the W
-// accumulators are independent lanes, the same products and sums in the same order in both
-// clones, so the bits do not depend on the processor. In a file of its own because with the
-// clone in smith_collocation.cpp the directly integrated rows (N > 40) came out 20 % slower.
+// A whole row at a time for the first converged levels, else eight columns at a time (the
+// table's k rows are read once per eight columns, one cache line), then four, then one.
+// Compiled for the baseline and AVX2 (MF_SIMD_CLONES): the W accumulators are independent
+// lanes, the same products and sums in the same order in both clones, so the bits do not
+// depend on the processor. The rows live in this file, apart from the matrix's assembly and
+// LU in smith_collocation.cpp, where cloning them had changed how the compiler vectorised
+// the rest (docs/theory.md §4.14).
 MF_SIMD_CLONES void kernel_rows_tabulated(const KernelFit& kf, const LevelTable& t, cplx* a,
                                           int lda)
 {
