@@ -56,11 +56,15 @@ MF_SIMD_CLONES void lu_solve(std::vector<cplx>& a, int n, std::vector<cplx>& b, 
         }
 }
 
-std::vector<double> collocation_cosines(int N)
+const std::vector<double>& collocation_cosines(int N)
 {
-    const int period = 2 * N + 1;
-    std::vector<double> ct(period);
-    for (int q = 0; q < period; ++q) ct[q] = std::cos(2.0 * pi * q / period);
+    static thread_local std::map<int, std::vector<double>> tables;  // references stay valid
+    std::vector<double>& ct = tables[N];
+    if (ct.empty()) {
+        const int period = 2 * N + 1;
+        ct.resize(size_t(period));
+        for (int q = 0; q < period; ++q) ct[size_t(q)] = std::cos(2.0 * pi * q / period);
+    }
     return ct;
 }
 
@@ -110,7 +114,7 @@ LevelTable build_level_table(int N, int capP, int capR)
     t.qlog.assign(size_t(N) * capP * N, 0.0);
     for (int sd = 0; sd < 2; ++sd) t.qreg[sd].assign(size_t(N) * capR * N, 0.0);
     const int period = 2 * N + 1;
-    const std::vector<double> ct = collocation_cosines(N);
+    const std::vector<double>& ct = collocation_cosines(N);
     std::vector<double> lam(capP + N + 2), e0(capP + 1), e1(capP + 1), e2(capP + 1), bas(N),
         tk(capR);
     std::vector<double> wlog(size_t(capP) * N);
@@ -223,7 +227,7 @@ std::vector<cplx> solve_fitted(const Flow& f, const KernelFit& kf, const LogTran
     const int nb = int(f.border.size());
     const int n = N + nb;
     std::vector<cplx> a(size_t(n) * n, 0.0), b(size_t(n) * nrhs, 0.0);
-    const std::vector<double> ct = collocation_cosines(N);
+    const std::vector<double>& ct = collocation_cosines(N);
     for (int i = 0; i < N; ++i) {
         const int ii = i + 1;
         const double X = 0.5 * (1.0 - ct[ii]);

@@ -21,8 +21,9 @@
 namespace mistflut {
 namespace smith_detail {
 
-// cos(2 pi q/(2N + 1)), q = 0..2N: every cos(m th_i) at the collocation points of N terms.
-std::vector<double> collocation_cosines(int N);
+// cos(2 pi q/(2N + 1)), q = 0..2N: every cos(m th_i) at the collocation points of N terms
+// (built once per thread and N).
+const std::vector<double>& collocation_cosines(int N);
 
 // Lam_m = int_0^pi log|X - X0| cos(m th) dth, m < count, X - X0 = (cos th - cos th_i)/2 at
 // th_i = 2 i pi/(2N + 1), ct = collocation_cosines(N) (Chebyshev: log|cos th - cos th_i| =

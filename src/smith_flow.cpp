@@ -228,11 +228,8 @@ struct TailInX {
 {
     const int J = f.jt;
     L.assign(size_t(2 * J), 0.0);
-    double hj = 1.0;
-    for (int j = 1; j <= J; ++j) {
-        hj /= f.h;
-        for (int d = 0; d <= j; ++d) L[size_t(d + j - 1)] -= t.a[j][d] * (hj * t.wk[j - 1]);
-    }
+    for (int j = 1; j <= J; ++j)
+        for (int d = 0; d <= j; ++d) L[size_t(d + j - 1)] -= t.a[j][d] * (f.hpow[j] * t.wk[j - 1]);
 }
 
 // Flow::yc and lpoly from the tail weights fy. On side 0 (x > 0) w = i sigma h t - h y, on
@@ -313,6 +310,8 @@ Flow flow_constants(const Cascade& c, double beta_in)
     f.del = f.M * f.lam * std::sqrt(f.a2) / (f.bm * f.bm);
     f.phi = f.M * f.M * f.lam / (f.bm * f.bm);
     f.h = 2.0 * pi / f.s;
+    f.hpow[0] = 1.0;
+    for (int j = 1; j <= kTailOrder; ++j) f.hpow[j] = f.hpow[j - 1] / f.h;
     f.c0 = -f.bm / (2.0 * pi);
     // u* = residue of u_m = (beta + 2 pi m)/s - kc nearest zero
     double r = std::fmod(f.beta - f.kc * f.s, 2.0 * pi);

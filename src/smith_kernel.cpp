@@ -84,27 +84,49 @@ constexpr int kPhaseRestart = 16;
     return sum;
 }
 
+// Horner steps d = dhi down to 4 G0 of the tail weights' chains (weighted_tail) on the
+// vectors G0 and up: chain j has degree j, so the lanes below G0's have not started at these
+// powers. Constant bounds: the loops unroll and the vectors stay in registers.
+constexpr int kWeightVectors = kWeightLanes / 4;
+using WeightRows = double[kTailOrder + 1][kWeightLanes];
+template <int G0>
+[[gnu::always_inline]] inline void horner_steps(const WeightRows& cr, const WeightRows& ci, int dhi,
+                                                double y, Lanes4* fr, Lanes4* fi)
+{
+    for (int d = dhi; d >= 4 * G0; --d)
+        for (int g = G0; g < kWeightVectors; ++g) {
+            Lanes4 c_re, c_im;
+            std::memcpy(&c_re, &cr[d][4 * g], sizeof c_re);
+            std::memcpy(&c_im, &ci[d][4 * g], sizeof c_im);
+            fr[g] = fr[g] * y + c_re;
+            fi[g] = fi[g] * y + c_im;
+        }
+}
+
 // sum_j F_j(y) h^-j S_j, the tail of direction si weighted by the phase's own F_j(y) =
 // sum_k a_k e_{j-k}(y) (e_n the coefficients of exp(y eps(v)) in v): the jt + 1 Horner chains
-// in y side by side, one lane each (Flow::fyr/fyi, zero above each chain's degree, so that a
-// lane's value is exactly its own chain's), which the AVX2 clone runs four at a time.
+// in y side by side, four lanes to a vector (Flow::fyr/fyi, zero for d > j and j > jt). A lane
+// not yet started holds +0 and would stay +0 if stepped (0 y + 0), so skipping it keeps the
+// bits of stepping every lane at every power.
 [[gnu::always_inline]] inline cplx weighted_tail(const Flow& f, int side, int si, double y,
                                                  const cplx S[])
 {
-    double fr[kWeightLanes] = {}, fi[kWeightLanes] = {};
-    const double(&cr)[kTailOrder + 1][kWeightLanes] = f.fyr[side][si];
-    const double(&ci)[kTailOrder + 1][kWeightLanes] = f.fyi[side][si];
-    for (int d = f.jt; d >= 0; --d)
-        for (int j = 0; j < kWeightLanes; ++j) {
-            fr[j] = fr[j] * y + cr[d][j];
-            fi[j] = fi[j] * y + ci[d][j];
-        }
-    cplx acc = 0.0;
-    double hj = 1.0;
-    for (int j = 0; j <= f.jt; ++j) {
-        acc += times(cplx(fr[j], fi[j]), hj * S[j]);
-        hj /= f.h;
+    static_assert(kTailOrder / 4 == 4 && kWeightVectors == 5, "horner blocks below");
+    Lanes4 fr[kWeightVectors] = {}, fi[kWeightVectors] = {};
+    const WeightRows& cr = f.fyr[side][si];
+    const WeightRows& ci = f.fyi[side][si];
+    switch (f.jt / 4) {  // the top block first, then each block below it
+        case 4: horner_steps<4>(cr, ci, f.jt, y, fr, fi); [[fallthrough]];
+        case 3: horner_steps<3>(cr, ci, std::min(f.jt, 15), y, fr, fi); [[fallthrough]];
+        case 2: horner_steps<2>(cr, ci, std::min(f.jt, 11), y, fr, fi); [[fallthrough]];
+        case 1: horner_steps<1>(cr, ci, std::min(f.jt, 7), y, fr, fi); [[fallthrough]];
+        default: horner_steps<0>(cr, ci, std::min(f.jt, 3), y, fr, fi);
     }
+    double wr[kWeightLanes], wi[kWeightLanes];
+    std::memcpy(wr, fr, sizeof wr);
+    std::memcpy(wi, fi, sizeof wi);
+    cplx acc = 0.0;
+    for (int j = 0; j <= f.jt; ++j) acc += times(cplx(wr[j], wi[j]), f.hpow[j] * S[j]);
     return acc;
 }
 
@@ -128,11 +150,13 @@ cplx log_coefficient(const Flow& f, double x)
 {
     const int side = x > 0.0 ? 0 : 1;
     const double t = f.sx * x / f.a2, y = f.cx * f.bm * std::abs(x) / f.a2;
+    // e^{i u* zeta_sigma} = e^{-sigma u* y} e^{i u* t}: one angle for both directions
+    const double ut = f.ustar * t, cu = std::cos(ut), su = std::sin(ut);
     cplx sum = 0.0;
     for (int si = 0; si < 2; ++si) {
         const double sigma = si == 0 ? 1.0 : -1.0;
-        const cplx zeta_s(t, sigma * y);
-        sum += exp_polar(kI * (f.ustar * zeta_s)) * poly_at(f.lpoly[side][si], x);
+        const double r = std::exp(-(f.ustar * (sigma * y)));
+        sum += cplx(r * cu, r * su) * poly_at(f.lpoly[side][si], x);
     }
     return exp_polar(kI * (f.phi * x)) * sum / f.s;
 }
@@ -148,17 +172,20 @@ template <bool Keep>
     cplx polecoef = 0.0;
     cplx polereg = 0.0;
     cplx logc = 0.0;
+    // psi = phi x + u* zeta_sigma: Re psi is the same in both directions, Im psi = sigma u* y,
+    // so e^{i psi/2} = e^{-Im psi/2} e^{i a} and sin(psi/2) = sin a cosh b + i cos a sinh b
+    // (a = Re psi/2, b = Im psi/2) share one sine and cosine of a (the products glibc's complex
+    // exp and sin form from them)
+    const double a = 0.5 * (f.phi * x + f.ustar * t), ca = std::cos(a), sa = std::sin(a);
     for (int si = 0; si < 2; ++si) {
         const double sigma = si == 0 ? 1.0 : -1.0;
-        const cplx zeta_s(t, sigma * y);
         cplx pole;
         bool log_kept;
         const cplx acc = ts
             ? tail_direction(f, side, si, ts[si], y, &pole, &log_kept)
             : tail_direction(f, side, si, tail_sample(f, x, si, Keep), y, &pole, &log_kept);
-        // e^{i psi}, psi = phi x + u* zeta_s, as the square of e^{i psi/2}
-        const cplx psi = f.phi * x + f.ustar * zeta_s;
-        const cplx ehalf = exp_polar(0.5 * kI * psi);
+        const double b = 0.5 * (f.ustar * (sigma * y)), r = std::exp(-b);
+        const cplx ehalf(r * ca, r * sa);
         const cplx epsi = times(ehalf, ehalf);
         sum += times(epsi, acc) / f.s;
         if (!log_kept) logc += times(epsi, poly_at(f.lpoly[side][si], x)) / f.s;
@@ -166,7 +193,7 @@ template <bool Keep>
             // (1/s) e^{i psi} F0 (-1/w) = p/x e^{i psi}, p = -(1/s) F0 x/w (constant)
             const cplx p = f.ta[side][si][0] * pole * x / f.s;
             polecoef += p;
-            polereg += p * ehalf * 2.0 * kI * std::sin(0.5 * psi) / x;
+            polereg += p * ehalf * 2.0 * kI * cplx(std::cosh(b) * sa, std::sinh(b) * ca) / x;
         }
     }
     if (polecoef != 0.0) {

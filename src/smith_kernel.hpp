@@ -61,9 +61,10 @@ struct Mode {
 struct Flow {
     double s, sx, cx, M, lam, beta;
     double a2, bm, kc, del, phi, h, ustar, c0;
-    cplx rv;              // wake coefficient of e^{-i lam x}, x > 0
-    int n1 = 2;           // explicit modes |n| < n1
-    int jt = kTailOrder;  // tail expansion order used
+    double hpow[kTailOrder + 1];  // h^-j, j = 0..kTailOrder, by repeated division by h
+    cplx rv;                      // wake coefficient of e^{-i lam x}, x > 0
+    int n1 = 2;                   // explicit modes |n| < n1
+    int jt = kTailOrder;          // tail expansion order used
     std::vector<Mode> modes;
     // tail: [side][sigma] Taylor coefficients in v of A and of eps = |u| - gam
     cplx ta[2][2][kTailOrder + 1];

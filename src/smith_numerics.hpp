@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <vector>
 
 #include "constants.hpp"
@@ -66,6 +67,9 @@ inline std::complex<double> exp_polar(std::complex<double> z)
     return std::polar(std::exp(z.real()), z.imag());
 }
 
+// Four doubles in one vector register (GCC/Clang vector type): the same IEEE operation on each
+// lane, so that a loop over lanes is vectorised without depending on a compiler's vectoriser.
+typedef double Lanes4 __attribute__((vector_size(32)));
 // sum_{k<n} c_k x^k, by four interleaved Horner chains in x^4 (sum_r x^r P_r(x^4)): a quarter
 // of the latency of one chain (0 for n = 0).
 inline std::complex<double> poly_at(const std::complex<double>* c, size_t n, double x)
@@ -136,7 +140,6 @@ struct ChebSeries {
         for (; p + 4 <= n; p += 4) eval4(x + p, out + p);
         for (; p < n; ++p) out[p] = (*this)(x[p]);
     }
-    typedef double Lanes4 __attribute__((vector_size(32)));
     void eval4(const double* x, cplx* out) const
     {
         const Lanes4 xs = {x[0], x[1], x[2], x[3]};

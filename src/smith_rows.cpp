@@ -77,7 +77,7 @@ MF_SIMD_CLONES void kernel_rows_direct(const KernelFit& kf, const LogTransform& 
     const int M = lt.M;
     const int nr = int(std::max(kf.reg[0].c.size(), kf.reg[1].c.size()));
     const int period = 2 * N + 1;  // th_i = 2 pi i/period
-    const std::vector<double> ct = collocation_cosines(N);
+    const std::vector<double>& ct = collocation_cosines(N);
     const int maxpts = std::max(M, kMaxGauss);
     std::vector<double> xs(maxpts), bas(size_t(N) * kMaxGauss), lam(M + N + 2);
     std::vector<cplx> pv(maxpts), g(M);
