@@ -12,8 +12,10 @@ namespace mistflut {
 namespace smith_detail {
 
 // The pivot is the largest |a_ik|^2 (the same choice as the largest modulus, without a hypot
-// per candidate); the eliminations in real arithmetic, the same products and sums as the
-// complex operators (no NaN recovery branch per product: a non-finite pivot stops the solve).
+// per candidate); the multipliers by the pivot's reciprocal (one complex division per column,
+// as LAPACK's zgetf2 scales by it); the eliminations in real arithmetic, the same products and
+// sums as the complex operators (no NaN recovery branch per product: a non-finite pivot stops
+// the solve).
 MF_SIMD_CLONES void lu_solve(std::vector<cplx>& a, int n, std::vector<cplx>& b, int nrhs,
                              double beta)
 {
@@ -35,9 +37,10 @@ MF_SIMD_CLONES void lu_solve(std::vector<cplx>& a, int n, std::vector<cplx>& b, 
             for (int r = 0; r < nrhs; ++r) std::swap(b[k * nrhs + r], b[p * nrhs + r]);
         }
         const cplx* ak = &a[size_t(k) * n];
+        const cplx inv = 1.0 / ak[k];  // the multipliers by the pivot's reciprocal, as zgetf2
         for (int i = k + 1; i < n; ++i) {
             cplx* ai = &a[size_t(i) * n];
-            const cplx l = ai[k] / ak[k];
+            const cplx l = times(ai[k], inv);
             ai[k] = l;
             const double lr = l.real(), li = l.imag();
             for (int j = k + 1; j < n; ++j) {
@@ -45,13 +48,13 @@ MF_SIMD_CLONES void lu_solve(std::vector<cplx>& a, int n, std::vector<cplx>& b, 
                 ai[j] =
                     cplx(ai[j].real() - (lr * ur - li * ui), ai[j].imag() - (lr * ui + li * ur));
             }
-            for (int r = 0; r < nrhs; ++r) b[i * nrhs + r] -= l * b[k * nrhs + r];
+            for (int r = 0; r < nrhs; ++r) b[i * nrhs + r] -= times(l, b[k * nrhs + r]);
         }
     }
     for (int k = n - 1; k >= 0; --k)
         for (int r = 0; r < nrhs; ++r) {
             cplx s = b[k * nrhs + r];
-            for (int j = k + 1; j < n; ++j) s -= a[size_t(k) * n + j] * b[j * nrhs + r];
+            for (int j = k + 1; j < n; ++j) s -= times(a[size_t(k) * n + j], b[j * nrhs + r]);
             b[k * nrhs + r] = s / a[size_t(k) * n + k];
         }
 }

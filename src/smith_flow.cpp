@@ -60,22 +60,24 @@ const ContourTable& contour_table()
     return t;
 }
 
-// Tail amplitude at complex v for side (0: x > 0, 1: x < 0) and sigma.
+// Tail amplitude at complex v for side (0: x > 0, 1: x < 0) and sigma. The contour has
+// 1e-5 < |v| < 10 (1/(h n1), h = 2 pi/s, 0.2 <= s <= 100), the amplitudes' denominators are of
+// the order of the modes' wavenumbers: the plain quotients (over) are safe.
 void tail_point(const Flow& f, cplx v, double sigma, cplx amp[2], cplx& eps)
 {
-    const cplx iv = 1.0 / v;
+    const cplx iv = over(1.0, v);
     const cplx absu = sigma * f.ustar + iv;  // continuation of |u|
-    const cplx d2 = f.del * f.del / (absu * absu);
+    const cplx d2 = over(f.del * f.del, times(absu, absu));
     const cplx sq = std::sqrt(1.0 - d2);
-    const cplx gam = absu * sq;
-    eps = absu * d2 / (1.0 + sq);
+    const cplx gam = times(absu, sq);
+    eps = over(times(absu, d2), 1.0 + sq);
     const cplx kap = f.kc + f.ustar + sigma * iv;  // sigma = +-1: the bits of sigma / v
     cplx kp, km;
     roots(f, kap, gam, kp, km);
     for (int side = 0; side < 2; ++side) {
         const cplx k = side == 0 ? kp : km;
         const cplx ax = kap * f.sx + k * f.cx, ay = kap * f.cx - k * f.sx;
-        amp[side] = ay * ay / (2.0 * kI * f.bm * gam * (f.lam + ax));
+        amp[side] = over(times(ay, ay), times(2.0 * kI * f.bm * gam, f.lam + ax));
     }
 }
 

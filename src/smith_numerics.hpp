@@ -59,6 +59,15 @@ inline std::complex<double> times(std::complex<double> a, std::complex<double> b
     return std::complex<double>(a.real() * b.real() - a.imag() * b.imag(),
                                 a.real() * b.imag() + a.imag() * b.real());
 }
+// a/b by b's conjugate and squared modulus, without the complex operator's scaling and
+// special-value branches (a library call per division): for moduli well inside 1e-150 to
+// 1e150, where squaring neither overflows nor underflows.
+inline std::complex<double> over(std::complex<double> a, std::complex<double> b)
+{
+    const double d = b.real() * b.real() + b.imag() * b.imag();
+    return std::complex<double>((a.real() * b.real() + a.imag() * b.imag()) / d,
+                                (a.imag() * b.real() - a.real() * b.imag()) / d);
+}
 // e^z as polar(e^Re z, Im z): glibc's complex exp computes it so for finite z (the same bits;
 // checked on 10^7 random arguments), without its dispatch over special values. Non-finite
 // input gives non-finite output, which the callers' checks catch.
