@@ -245,6 +245,7 @@ MF_SIMD_CLONES void tail_polynomials(Flow& f)
         for (int si = 0; si < 2; ++si) {
             tail_in_x(f, side, si, t);
             log_polynomial(f, t, f.lpoly[side][si]);
+            f.lsplit[side][si] = SplitPoly(f.lpoly[side][si]);
         }
     }
 }

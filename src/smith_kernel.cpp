@@ -29,12 +29,13 @@ constexpr int kPhaseRestart = 16;
 // Cut-off modes (gam real) have Re aX = kap sx/a2 + M^2 cx^2 lam/a2 on both sides, linear in
 // n (kap = kc + u* + h n): their phases e^{i Re aX x} by products outward from n = 0, exact
 // every kPhaseRestart-th, only the decay e^{-Im aX x} by exp. phase[n1 - 1 + n], |n| < n1.
-[[gnu::always_inline]] inline void cutoff_phases(const Flow& f, double x, cplx* phase)
+// step = cutoff_step(f, x), from the tail sample (the geometry's, shared by the phases).
+[[gnu::always_inline]] inline void cutoff_phases(const Flow& f, double x, cplx step, cplx* phase)
 {
     const int c = f.n1 - 1;
     const double rate0 = ((f.kc + f.ustar) * f.sx + f.M * f.M * f.cx * f.cx * f.lam) / f.a2;
     const double rate1 = f.h * f.sx / f.a2;
-    const cplx step = std::polar(1.0, rate1 * x), back = std::conj(step);
+    const cplx back = std::conj(step);
     for (int k = 0; k <= c; ++k) {
         if (k == 0) {
             phase[c] = std::polar(1.0, rate0 * x);
@@ -49,14 +50,14 @@ constexpr int kPhaseRestart = 16;
 }
 
 // The explicit modes' part of Kr(x) on side (0: x > 0, 1: x < 0).
-[[gnu::always_inline]] inline cplx explicit_sum(const Flow& f, double x, int side)
+[[gnu::always_inline]] inline cplx explicit_sum(const Flow& f, double x, int side, cplx step)
 {
     // one buffer per thread, grown to the largest mode count seen (not zeroed per sample:
     // cutoff_phases writes every entry)
     static thread_local std::vector<cplx> buffer;
     if (buffer.size() < f.modes.size()) buffer.resize(f.modes.size());
     cplx* phase = buffer.data();
-    cutoff_phases(f, x, phase);
+    cutoff_phases(f, x, step, phase);
     cplx sum = 0.0;
     for (size_t i = 0; i < f.modes.size(); ++i) {
         const Mode& m = f.modes[i];
@@ -156,7 +157,7 @@ cplx log_coefficient(const Flow& f, double x)
     for (int si = 0; si < 2; ++si) {
         const double sigma = si == 0 ? 1.0 : -1.0;
         const double r = std::exp(-(f.ustar * (sigma * y)));
-        sum += cplx(r * cu, r * su) * poly_at(f.lpoly[side][si], x);
+        sum += cplx(r * cu, r * su) * poly_at(f.lsplit[side][si], x);
     }
     return exp_polar(kI * (f.phi * x)) * sum / f.s;
 }
@@ -168,7 +169,7 @@ template <bool Keep>
 {
     const int side = x > 0.0 ? 0 : 1;
     const double t = f.sx * x / f.a2, y = f.cx * f.bm * std::abs(x) / f.a2;
-    cplx sum = explicit_sum(f, x, side);
+    cplx sum = explicit_sum(f, x, side, ts[0].step);
     cplx polecoef = 0.0;
     cplx polereg = 0.0;
     cplx logc = 0.0;
@@ -181,14 +182,12 @@ template <bool Keep>
         const double sigma = si == 0 ? 1.0 : -1.0;
         cplx pole;
         bool log_kept;
-        const cplx acc = ts
-            ? tail_direction(f, side, si, ts[si], y, &pole, &log_kept)
-            : tail_direction(f, side, si, tail_sample(f, x, si, Keep), y, &pole, &log_kept);
+        const cplx acc = tail_direction(f, side, si, ts[si], y, &pole, &log_kept);
         const double b = 0.5 * (f.ustar * (sigma * y)), r = std::exp(-b);
         const cplx ehalf(r * ca, r * sa);
         const cplx epsi = times(ehalf, ehalf);
         sum += times(epsi, acc) / f.s;
-        if (!log_kept) logc += times(epsi, poly_at(f.lpoly[side][si], x)) / f.s;
+        if (!log_kept) logc += times(epsi, poly_at(f.lsplit[side][si], x)) / f.s;
         if (pole != 0.0) {
             // (1/s) e^{i psi} F0 (-1/w) = p/x e^{i psi}, p = -(1/s) F0 x/w (constant)
             const cplx p = f.ta[side][si][0] * pole * x / f.s;
@@ -208,9 +207,19 @@ template <bool Keep>
     return sum;
 }
 
+// kernel_regular without a table: the two directions' samples made here (the same bits).
+[[gnu::noinline]] cplx kernel_regular_own(const Flow& f, double x, cplx* logc_out, bool keep)
+{
+    TailSample own[2];
+    for (int si = 0; si < 2; ++si) own[si] = tail_sample(f, x, si, keep);
+    return keep ? kernel_regular_fixed<true>(f, x, logc_out, own)
+                : kernel_regular_fixed<false>(f, x, logc_out, own);
+}
+
 MF_SIMD_CLONES cplx kernel_regular(const Flow& f, double x, cplx* logc_out, bool keep_direct_log,
                                    const TailSample* ts)
 {
+    if (!ts) return kernel_regular_own(f, x, logc_out, keep_direct_log);
     return keep_direct_log ? kernel_regular_fixed<true>(f, x, logc_out, ts)
                            : kernel_regular_fixed<false>(f, x, logc_out, ts);
 }
@@ -272,7 +281,8 @@ ChebSeries split_log_coefficient(const Flow& f, bool* truncated)
         m = std::max(m, k);
     }
     const std::vector<cplx> pm(p.begin(), p.begin() + std::min<size_t>(p.size(), size_t(m + 1)));
-    return adaptive_fit([&](double x) { return poly_at(pm, x); }, -1.0, 1.0);
+    const SplitPoly split(pm);
+    return adaptive_fit([&](double x) { return poly_at(split, x); }, -1.0, 1.0);
 }
 
 }  // namespace
@@ -287,12 +297,12 @@ KernelFit fit_kernel(const Flow& f)
         const double lo = side == 0 ? 0.0 : -1.0;
         k.reg[side] = adaptive_fit_indexed(
             [&](double x, int l, int i) {
+                const TailSample* ts = shared_samples(*tail, f, l, side, i);
                 // with a truncated P the direct sums keep their (large) log part: it is not
                 // subtracted here only to be added back
                 cplx lc;
-                const cplx r =
-                    kernel_regular(f, x, &lc, truncated, shared_samples(*tail, f, l, side, i));
-                return r + (lc - k.logc(x)) * std::log(std::abs(x));
+                const cplx r = kernel_regular(f, x, &lc, truncated, ts);
+                return r + (lc - k.logc(x)) * ts->log_ax;
             },
             lo, lo + 1.0);
     }

@@ -80,6 +80,7 @@ struct Flow {
     // read from the phase-independent samples (tail_sample) weighted by F_j.
     double yc[2] = {0.0, 0.0};
     std::vector<cplx> lpoly[2][2];
+    SplitPoly lsplit[2][2];  // lpoly for poly_at's lanes
 };
 
 // "beta = ... rad (... deg)" for the messages.
@@ -109,7 +110,17 @@ struct TailSample {
     cplx w, q, pole;
     bool log_kept = false;
     cplx s[kTailOrder + 1];
+    // Also fixed by the geometry and x, kept for the kernel: the step e^{i h sx x/a2} of the
+    // cut-off modes' phases from one mode to the next (cutoff_step) and log|x|.
+    cplx step;
+    double log_ax = 0.0;
 };
+// The step of the cut-off modes' phases at x (kernel_regular's explicit modes).
+inline cplx cutoff_step(const Flow& f, double x)
+{
+    const double rate1 = f.h * f.sx / f.a2;
+    return std::polar(1.0, rate1 * x);
+}
 TailSample tail_sample(const Flow& f, double x, int si, bool keep_direct_log);
 // The tail samples of the kernel fits' points, shared by the phases of one cascade: the key is
 // (s, xi, M, n1, jt, keep_direct_log), the 32 most recently made kept. Without a table

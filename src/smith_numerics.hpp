@@ -79,38 +79,43 @@ inline std::complex<double> exp_polar(std::complex<double> z)
 // Four doubles in one vector register (GCC/Clang vector type): the same IEEE operation on each
 // lane, so that a loop over lanes is vectorised without depending on a compiler's vectoriser.
 typedef double Lanes4 __attribute__((vector_size(32)));
-// sum_{k<n} c_k x^k, by four interleaved Horner chains in x^4 (sum_r x^r P_r(x^4)): a quarter
-// of the latency of one chain (0 for n = 0).
-inline std::complex<double> poly_at(const std::complex<double>* c, size_t n, double x)
+// A complex polynomial's coefficients c_k, k < n, split into real and imaginary parts and
+// zero-padded to a multiple of four (the lanes of poly_at).
+struct SplitPoly {
+    std::vector<double> re, im;
+    SplitPoly() = default;
+    explicit SplitPoly(const std::vector<std::complex<double>>& c)
+        : re((c.size() + 3) / 4 * 4, 0.0), im(re.size(), 0.0)
+    {
+        for (size_t k = 0; k < c.size(); ++k) {
+            re[k] = c[k].real();
+            im[k] = c[k].imag();
+        }
+    }
+};
+// sum_{k<n} c_k x^k, by four interleaved Horner chains in x^4 (sum_r x^r P_r(x^4)), the four
+// chains' real parts in one vector and their imaginary parts in another: a quarter of the
+// latency of one chain (0 for n = 0). A padding coefficient is +0 and leaves a chain's value
+// as if its top group had been shorter.
+inline std::complex<double> poly_at(const SplitPoly& p, double x)
 {
     const double x2 = x * x, x4 = x2 * x2;
-    size_t top = n - n % 4;  // c[top..n) first, then the full groups of four
-    const cplx* g = c + top;
-    double r0 = 0.0, r1 = 0.0, r2 = 0.0, r3 = 0.0, i0 = 0.0, i1 = 0.0, i2 = 0.0, i3 = 0.0;
-    switch (n % 4) {  // the partial group, without a copy through memory
-        case 3: r2 = g[2].real(), i2 = g[2].imag(); [[fallthrough]];
-        case 2: r1 = g[1].real(), i1 = g[1].imag(); [[fallthrough]];
-        case 1: r0 = g[0].real(), i0 = g[0].imag(); break;
-        default: break;
-    }
-    while (top > 0) {
+    Lanes4 r = {}, i = {};
+    for (size_t top = p.re.size(); top > 0;) {
         top -= 4;
-        g = c + top;
-        r0 = r0 * x4 + g[0].real();
-        r1 = r1 * x4 + g[1].real();
-        r2 = r2 * x4 + g[2].real();
-        r3 = r3 * x4 + g[3].real();
-        i0 = i0 * x4 + g[0].imag();
-        i1 = i1 * x4 + g[1].imag();
-        i2 = i2 * x4 + g[2].imag();
-        i3 = i3 * x4 + g[3].imag();
+        Lanes4 cr, ci;
+        std::memcpy(&cr, &p.re[top], sizeof cr);
+        std::memcpy(&ci, &p.im[top], sizeof ci);
+        r = r * x4 + cr;
+        i = i * x4 + ci;
     }
-    return cplx((r0 + x * r1) + x2 * (r2 + x * r3), (i0 + x * i1) + x2 * (i2 + x * i3));
+    return cplx((r[0] + x * r[1]) + x2 * (r[2] + x * r[3]),
+                (i[0] + x * i[1]) + x2 * (i[2] + x * i[3]));
 }
-// The same for the coefficients of a vector.
+// The same for the coefficients of a vector (split on each call).
 inline std::complex<double> poly_at(const std::vector<std::complex<double>>& c, double x)
 {
-    return poly_at(c.data(), c.size(), x);
+    return poly_at(SplitPoly(c), x);
 }
 
 // cos(pi j/(2n)), j = 0..4n-1: every cosine of the n-point first-kind Chebyshev transform,
