@@ -63,7 +63,7 @@ const ContourTable& contour_table()
 // Tail amplitude at complex v for side (0: x > 0, 1: x < 0) and sigma. The contour has
 // 1e-5 < |v| < 10 (1/(h n1), h = 2 pi/s, 0.2 <= s <= 100), the amplitudes' denominators are of
 // the order of the modes' wavenumbers: the plain quotients (over) are safe.
-void tail_point(const Flow& f, cplx v, double sigma, cplx amp[2], cplx& eps)
+MF_SIMD_CLONES void tail_point(const Flow& f, cplx v, double sigma, cplx amp[2], cplx& eps)
 {
     const cplx iv = over(1.0, v);
     const cplx absu = sigma * f.ustar + iv;  // continuation of |u|

@@ -147,7 +147,7 @@ template <int G0>
 
 // P(x), the coefficient of log|x| in K(x), x != 0: the log(-w) parts
 // -w^{j-1}/(j-1)! of Li_j in the tail, with its weights.
-cplx log_coefficient(const Flow& f, double x)
+MF_SIMD_CLONES cplx log_coefficient(const Flow& f, double x)
 {
     const int side = x > 0.0 ? 0 : 1;
     const double t = f.sx * x / f.a2, y = f.cx * f.bm * std::abs(x) / f.a2;
@@ -287,7 +287,7 @@ ChebSeries split_log_coefficient(const Flow& f, bool* truncated)
 
 }  // namespace
 
-KernelFit fit_kernel(const Flow& f)
+MF_SIMD_CLONES KernelFit fit_kernel(const Flow& f)
 {
     KernelFit k;
     bool truncated = false;

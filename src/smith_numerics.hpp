@@ -208,7 +208,7 @@ inline double fit_point(double lo, double hi, int l, int k)
 // samples, point k of level l being point 3k + 1 of level l + 1) until resolved(kFitTol), then
 // chopped.
 template <class Fn>
-ChebSeries adaptive_fit_indexed(Fn fn, double lo, double hi)
+[[gnu::always_inline]] inline ChebSeries adaptive_fit_indexed(Fn fn, double lo, double hi)
 {
     std::vector<cplx> v;
     ChebSeries s;
