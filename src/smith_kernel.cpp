@@ -13,6 +13,8 @@
 // each closed side, its nearest singularities being the blade images at complex x.
 #include "smith_kernel.hpp"
 
+#include <stdexcept>
+
 #include "failure.hpp"
 
 namespace mistflut {
@@ -49,15 +51,58 @@ constexpr int kPhaseRestart = 16;
     }
 }
 
-// The explicit modes' part of Kr(x) on side (0: x > 0, 1: x < 0).
-[[gnu::always_inline]] inline cplx explicit_sum(const Flow& f, double x, int side, cplx step)
+// The parts of Kr at x that are fixed by |x| or change sign with x, made once for a point
+// and its mirror -x (kernel_regular_pair): at -x each is the negation or the conjugate of its
+// value at |x|, bit for bit (the arguments of exp, sin and cos are exact negations, sin and
+// sinh are odd and cos and cosh even in glibc, and conjugation commutes with the products).
+struct MirrorParts {
+    const cplx* phase = nullptr;    // cut-off modes' phases e^{i Re aX |x|} (cutoff_phases)
+    const double* decay = nullptr;  // e^{Re(i aX+) |x|} of the ordinary cut-off modes
+    double y = 0.0;                 // y(|x|), even
+    double ca = 0.0, sa = 0.0;      // cos a, sin a at |x|, a = (phi x + u* t)/2 odd
+    double r[2] = {};               // e^{-b_sigma}, b_sigma = u* sigma y/2, even
+    double ch[2] = {}, sh[2] = {};  // cosh, sinh of b_sigma once a pole asks (have_hyp)
+    bool have_hyp[2] = {};
+};
+
+// MirrorParts at ax = |x| > 0, step = cutoff_step(f, ax). The buffers are the thread's, valid
+// until its next call.
+[[gnu::always_inline]] inline void mirror_parts(const Flow& f, double ax, cplx step,
+                                                MirrorParts& mp)
 {
-    // one buffer per thread, grown to the largest mode count seen (not zeroed per sample:
-    // cutoff_phases writes every entry)
-    static thread_local std::vector<cplx> buffer;
-    if (buffer.size() < f.modes.size()) buffer.resize(f.modes.size());
-    cplx* phase = buffer.data();
-    cutoff_phases(f, x, step, phase);
+    // one buffer each per thread, grown to the largest mode count seen (not zeroed per sample:
+    // cutoff_phases writes every entry, and decay is read only where written)
+    static thread_local std::vector<cplx> phase;
+    static thread_local std::vector<double> decay;
+    if (phase.size() < f.modes.size()) {
+        phase.resize(f.modes.size());
+        decay.resize(f.modes.size());
+    }
+    cutoff_phases(f, ax, step, phase.data());
+    for (size_t i = 0; i < f.modes.size(); ++i) {
+        const Mode& m = f.modes[i];
+        if (!m.limit && !m.bordered && m.gam.imag() == 0.0)
+            decay[i] = std::exp((m.iax[0] * ax).real());
+    }
+    mp.phase = phase.data();
+    mp.decay = decay.data();
+    const double t = f.sx * ax / f.a2;
+    mp.y = f.cx * f.bm * std::abs(ax) / f.a2;
+    const double a = 0.5 * (f.phi * ax + f.ustar * t);
+    mp.ca = std::cos(a);
+    mp.sa = std::sin(a);
+    for (int si = 0; si < 2; ++si) {
+        const double sigma = si == 0 ? 1.0 : -1.0;
+        mp.r[si] = std::exp(-(0.5 * (f.ustar * (sigma * mp.y))));
+    }
+}
+
+// The explicit modes' part of Kr(x) on side (0: x > 0, 1: x < 0): the cut-off modes from the
+// mirror parts (their decay the same on both sides, their phase conjugated at x < 0), the
+// others (propagating, bordered, at the limit) at x itself.
+[[gnu::always_inline]] inline cplx explicit_sum(const Flow& f, double x, int side,
+                                                const MirrorParts& mp)
+{
     cplx sum = 0.0;
     for (size_t i = 0; i < f.modes.size(); ++i) {
         const Mode& m = f.modes[i];
@@ -76,11 +121,13 @@ constexpr int kPhaseRestart = 16;
             sum += (vk - v0) / ((m.kp - m.km) * f.s);
             continue;
         }
-        const cplx z = m.iax[side] * x;
-        if (m.gam.imag() == 0.0)
-            sum += times(m.amp[side], std::exp(z.real()) * phase[i]);
-        else
+        if (m.gam.imag() == 0.0) {
+            const cplx ph = side == 0 ? mp.phase[i] : std::conj(mp.phase[i]);
+            sum += times(m.amp[side], mp.decay[i] * ph);
+        } else {
+            const cplx z = m.iax[side] * x;
             sum += m.amp[side] * std::polar(std::exp(z.real()), z.imag());
+        }
     }
     return sum;
 }
@@ -110,7 +157,7 @@ template <int G0>
 // not yet started holds +0 and would stay +0 if stepped (0 y + 0), so skipping it keeps the
 // bits of stepping every lane at every power.
 [[gnu::always_inline]] inline cplx weighted_tail(const Flow& f, int side, int si, double y,
-                                                 const cplx S[])
+                                                 const cplx hs[])
 {
     static_assert(kTailOrder / 4 == 4 && kWeightVectors == 5, "horner blocks below");
     Lanes4 fr[kWeightVectors] = {}, fi[kWeightVectors] = {};
@@ -127,7 +174,7 @@ template <int G0>
     std::memcpy(wr, fr, sizeof wr);
     std::memcpy(wi, fi, sizeof wi);
     cplx acc = 0.0;
-    for (int j = 0; j <= f.jt; ++j) acc += times(cplx(wr[j], wi[j]), f.hpow[j] * S[j]);
+    for (int j = 0; j <= f.jt; ++j) acc += times(cplx(wr[j], wi[j]), hs[j]);
     return acc;
 }
 
@@ -140,36 +187,17 @@ template <int G0>
 {
     *pole = ts.pole;
     *log_kept = ts.log_kept;
-    return weighted_tail(f, side, si, y, ts.s);
+    return weighted_tail(f, side, si, y, ts.hs);
 }
 
-}  // namespace
-
-// P(x), the coefficient of log|x| in K(x), x != 0: the log(-w) parts
-// -w^{j-1}/(j-1)! of Li_j in the tail, with its weights.
-MF_SIMD_CLONES cplx log_coefficient(const Flow& f, double x)
-{
-    const int side = x > 0.0 ? 0 : 1;
-    const double t = f.sx * x / f.a2, y = f.cx * f.bm * std::abs(x) / f.a2;
-    // e^{i u* zeta_sigma} = e^{-sigma u* y} e^{i u* t}: one angle for both directions
-    const double ut = f.ustar * t, cu = std::cos(ut), su = std::sin(ut);
-    cplx sum = 0.0;
-    for (int si = 0; si < 2; ++si) {
-        const double sigma = si == 0 ? 1.0 : -1.0;
-        const double r = std::exp(-(f.ustar * (sigma * y)));
-        sum += cplx(r * cu, r * su) * poly_at(f.lsplit[side][si], x);
-    }
-    return exp_polar(kI * (f.phi * x)) * sum / f.s;
-}
-
-// kernel_regular for a fixed keep_direct_log (the common case compiles without the flag).
+// Kr(x) on x's side from its mirror parts mp (made at |x|) and tail samples ts, for a fixed
+// keep_direct_log (the common case compiles without the flag).
 template <bool Keep>
 [[gnu::always_inline]] inline cplx kernel_regular_fixed(const Flow& f, double x, cplx* logc_out,
-                                                        const TailSample* ts)
+                                                        const TailSample* ts, MirrorParts& mp)
 {
     const int side = x > 0.0 ? 0 : 1;
-    const double t = f.sx * x / f.a2, y = f.cx * f.bm * std::abs(x) / f.a2;
-    cplx sum = explicit_sum(f, x, side, ts[0].step);
+    cplx sum = explicit_sum(f, x, side, mp);
     cplx polecoef = 0.0;
     cplx polereg = 0.0;
     cplx logc = 0.0;
@@ -177,14 +205,12 @@ template <bool Keep>
     // so e^{i psi/2} = e^{-Im psi/2} e^{i a} and sin(psi/2) = sin a cosh b + i cos a sinh b
     // (a = Re psi/2, b = Im psi/2) share one sine and cosine of a (the products glibc's complex
     // exp and sin form from them)
-    const double a = 0.5 * (f.phi * x + f.ustar * t), ca = std::cos(a), sa = std::sin(a);
+    const double ca = mp.ca, sa = side == 0 ? mp.sa : -mp.sa;
     for (int si = 0; si < 2; ++si) {
-        const double sigma = si == 0 ? 1.0 : -1.0;
         cplx pole;
         bool log_kept;
-        const cplx acc = tail_direction(f, side, si, ts[si], y, &pole, &log_kept);
-        const double b = 0.5 * (f.ustar * (sigma * y)), r = std::exp(-b);
-        const cplx ehalf(r * ca, r * sa);
+        const cplx acc = tail_direction(f, side, si, ts[si], mp.y, &pole, &log_kept);
+        const cplx ehalf(mp.r[si] * ca, mp.r[si] * sa);
         const cplx epsi = times(ehalf, ehalf);
         sum += times(epsi, acc) / f.s;
         if (!log_kept) logc += times(epsi, poly_at(f.lsplit[side][si], x)) / f.s;
@@ -192,7 +218,14 @@ template <bool Keep>
             // (1/s) e^{i psi} F0 (-1/w) = p/x e^{i psi}, p = -(1/s) F0 x/w (constant)
             const cplx p = f.ta[side][si][0] * pole * x / f.s;
             polecoef += p;
-            polereg += p * ehalf * 2.0 * kI * cplx(std::cosh(b) * sa, std::sinh(b) * ca) / x;
+            if (!mp.have_hyp[si]) {
+                const double sigma = si == 0 ? 1.0 : -1.0;
+                const double b = 0.5 * (f.ustar * (sigma * mp.y));
+                mp.ch[si] = std::cosh(b);
+                mp.sh[si] = std::sinh(b);
+                mp.have_hyp[si] = true;
+            }
+            polereg += p * ehalf * 2.0 * kI * cplx(mp.ch[si] * sa, mp.sh[si] * ca) / x;
         }
     }
     if (polecoef != 0.0) {
@@ -207,21 +240,96 @@ template <bool Keep>
     return sum;
 }
 
+// Kr at x from the samples ts at x (step: ts[0].step is the step at x, conjugated to |x|).
+[[gnu::always_inline]] inline cplx kernel_regular_at(const Flow& f, double x, cplx* logc_out,
+                                                     bool keep, const TailSample* ts)
+{
+    MirrorParts mp;
+    const cplx step = x > 0.0 ? ts[0].step : std::conj(ts[0].step);
+    mirror_parts(f, std::abs(x), step, mp);
+    return keep ? kernel_regular_fixed<true>(f, x, logc_out, ts, mp)
+                : kernel_regular_fixed<false>(f, x, logc_out, ts, mp);
+}
+
 // kernel_regular without a table: the two directions' samples made here (the same bits).
 [[gnu::noinline]] cplx kernel_regular_own(const Flow& f, double x, cplx* logc_out, bool keep)
 {
     TailSample own[2];
     for (int si = 0; si < 2; ++si) own[si] = tail_sample(f, x, si, keep);
-    return keep ? kernel_regular_fixed<true>(f, x, logc_out, own)
-                : kernel_regular_fixed<false>(f, x, logc_out, own);
+    return kernel_regular_at(f, x, logc_out, keep, own);
+}
+
+// P at x on side from the mirror-even parts at |x|: cos and sin of u* t and of phi x at |x|
+// (the sines change sign with x) and e^{-sigma u* y}.
+[[gnu::always_inline]] inline cplx log_coefficient_side(const Flow& f, double x, int side,
+                                                        const double cs[4], const double r[2])
+{
+    const double sg = side == 0 ? 1.0 : -1.0;
+    cplx sum = 0.0;
+    for (int si = 0; si < 2; ++si)
+        sum += cplx(r[si] * cs[0], r[si] * (sg * cs[1])) * poly_at(f.lsplit[side][si], x);
+    return cplx(cs[2], sg * cs[3]) * sum / f.s;
+}
+
+// The parts of P at ax = |x| shared by x and -x (see MirrorParts).
+[[gnu::always_inline]] inline void log_coefficient_parts(const Flow& f, double ax, double cs[4],
+                                                         double r[2])
+{
+    const double t = f.sx * ax / f.a2, y = f.cx * f.bm * std::abs(ax) / f.a2;
+    // e^{i u* zeta_sigma} = e^{-sigma u* y} e^{i u* t}: one angle for both directions
+    const double ut = f.ustar * t;
+    cs[0] = std::cos(ut);
+    cs[1] = std::sin(ut);
+    // e^{i phi x} as exp_polar(i phi x): polar(e^0, phi x)
+    const cplx iphx = kI * (f.phi * ax);
+    const cplx e = exp_polar(iphx);
+    cs[2] = e.real();
+    cs[3] = e.imag();
+    for (int si = 0; si < 2; ++si) {
+        const double sigma = si == 0 ? 1.0 : -1.0;
+        r[si] = std::exp(-(f.ustar * (sigma * y)));
+    }
+}
+
+}  // namespace
+
+// P(x), the coefficient of log|x| in K(x), x != 0: the log(-w) parts
+// -w^{j-1}/(j-1)! of Li_j in the tail, with its weights.
+MF_SIMD_CLONES cplx log_coefficient(const Flow& f, double x)
+{
+    double cs[4], r[2];
+    log_coefficient_parts(f, std::abs(x), cs, r);
+    return log_coefficient_side(f, x, x > 0.0 ? 0 : 1, cs, r);
+}
+
+MF_SIMD_CLONES void log_coefficient_pair(const Flow& f, double ax, cplx p[2])
+{
+    double cs[4], r[2];
+    log_coefficient_parts(f, ax, cs, r);
+    p[0] = log_coefficient_side(f, ax, 0, cs, r);
+    p[1] = log_coefficient_side(f, -ax, 1, cs, r);
 }
 
 MF_SIMD_CLONES cplx kernel_regular(const Flow& f, double x, cplx* logc_out, bool keep_direct_log,
                                    const TailSample* ts)
 {
     if (!ts) return kernel_regular_own(f, x, logc_out, keep_direct_log);
-    return keep_direct_log ? kernel_regular_fixed<true>(f, x, logc_out, ts)
-                           : kernel_regular_fixed<false>(f, x, logc_out, ts);
+    return kernel_regular_at(f, x, logc_out, keep_direct_log, ts);
+}
+
+MF_SIMD_CLONES void kernel_regular_pair(const Flow& f, double ax, bool keep_direct_log,
+                                        const TailSample* ts_plus, const TailSample* ts_minus,
+                                        cplx kr[2], cplx logc[2])
+{
+    MirrorParts mp;
+    mirror_parts(f, ax, ts_plus[0].step, mp);
+    if (keep_direct_log) {
+        kr[0] = kernel_regular_fixed<true>(f, ax, &logc[0], ts_plus, mp);
+        kr[1] = kernel_regular_fixed<true>(f, -ax, &logc[1], ts_minus, mp);
+    } else {
+        kr[0] = kernel_regular_fixed<false>(f, ax, &logc[0], ts_plus, mp);
+        kr[1] = kernel_regular_fixed<false>(f, -ax, &logc[1], ts_minus, mp);
+    }
 }
 
 namespace {
@@ -267,7 +375,20 @@ constexpr double kLogGrowth = 1e3;
 constexpr int kMinLogDegree = 1;
 ChebSeries split_log_coefficient(const Flow& f, bool* truncated)
 {
-    ChebSeries full = adaptive_fit([&](double x) { return log_coefficient(f, x); }, -1.0, 1.0);
+    // point n - 1 - k of a level is point k mirrored: both made together (log_coefficient_pair)
+    std::vector<cplx> mirrored[kFitLevels];
+    ChebSeries full = adaptive_fit_indexed(
+        [&](double x, int l, int k) {
+            const int n = fit_level(l).n;
+            if (2 * k + 1 == n) return log_coefficient(f, x);  // x = 0, its own mirror
+            if (2 * k + 1 > n) return mirrored[l][size_t(k)];
+            cplx p[2];
+            log_coefficient_pair(f, x, p);
+            mirrored[l].resize(size_t(n));
+            mirrored[l][size_t(n - 1 - k)] = p[1];
+            return p[0];
+        },
+        -1.0, 1.0);
     const double p0 = std::abs((f.lpoly[0][0][0] + f.lpoly[0][1][0]) / f.s);  // P(0)
     *truncated = false;
     if (series_bound(full) <= kLogGrowth * p0 || !(p0 > 0.0)) return full;
@@ -293,16 +414,42 @@ MF_SIMD_CLONES KernelFit fit_kernel(const Flow& f)
     bool truncated = false;
     k.logc = split_log_coefficient(f, &truncated);
     const std::shared_ptr<SharedTail> tail = shared_tail(f, truncated);
+    // R = Kr - (fitted P) log|x| at x from kernel_regular's Kr and P. With a truncated P the
+    // direct sums keep their (large) log part: it is not subtracted here only to be added back.
+    auto regular = [&](double x, cplx kr, cplx lc, const TailSample* ts) {
+        return kr + (lc - k.logc(x)) * ts->log_ax;
+    };
+    // R's samples, at[l][side][k] for point k of the side's level l. Side 1's point n - 1 - k is
+    // side 0's point k mirrored: a level side 0 asks for is made on both sides together
+    // (kernel_regular_pair); one only side 1 asks for, on side 1 alone.
+    std::vector<cplx> at[kFitLevels][2];
+    auto make_level = [&](int l, bool both) {
+        const int n = fit_level(l).n;
+        for (int sd = 0; sd < 2; ++sd) at[l][sd].assign(size_t(n), 0.0);
+        for (int q = 0; q < n; ++q) {
+            if (l > 0 && q % 3 == 1) continue;  // the level before's point
+            const int m = n - 1 - q;            // side 1's mirror of side 0's point q
+            const double xm = fit_point(-1.0, 0.0, l, m);
+            const TailSample* t1 = shared_samples(*tail, f, l, 1, m);
+            cplx kr[2], lc[2];
+            if (both) {
+                const double x = fit_point(0.0, 1.0, l, q);
+                if (xm != -x) throw std::logic_error("fit_kernel: fit points not mirrored");
+                const TailSample* t0 = shared_samples(*tail, f, l, 0, q);
+                kernel_regular_pair(f, x, truncated, t0, t1, kr, lc);
+                at[l][0][size_t(q)] = regular(x, kr[0], lc[0], t0);
+            } else {
+                kr[1] = kernel_regular(f, xm, &lc[1], truncated, t1);
+            }
+            at[l][1][size_t(m)] = regular(xm, kr[1], lc[1], t1);
+        }
+    };
     for (int side = 0; side < 2; ++side) {
         const double lo = side == 0 ? 0.0 : -1.0;
         k.reg[side] = adaptive_fit_indexed(
-            [&](double x, int l, int i) {
-                const TailSample* ts = shared_samples(*tail, f, l, side, i);
-                // with a truncated P the direct sums keep their (large) log part: it is not
-                // subtracted here only to be added back
-                cplx lc;
-                const cplx r = kernel_regular(f, x, &lc, truncated, ts);
-                return r + (lc - k.logc(x)) * ts->log_ax;
+            [&](double, int l, int i) {
+                if (at[l][side].empty()) make_level(l, side == 0);
+                return at[l][side][size_t(i)];
             },
             lo, lo + 1.0);
     }

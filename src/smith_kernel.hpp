@@ -110,8 +110,10 @@ struct TailSample {
     cplx w, q, pole;
     bool log_kept = false;
     cplx s[kTailOrder + 1];
-    // Also fixed by the geometry and x, kept for the kernel: the step e^{i h sx x/a2} of the
+    // Also fixed by the geometry and x, kept for the kernel: the sums weighted by h^-j (hs[j] =
+    // h^-j s[j], the factor the phases' weights F_j meet), the step e^{i h sx x/a2} of the
     // cut-off modes' phases from one mode to the next (cutoff_step) and log|x|.
+    cplx hs[kTailOrder + 1];
     cplx step;
     double log_ax = 0.0;
 };
@@ -142,6 +144,14 @@ cplx log_coefficient(const Flow& f, double x);
 // ts: the two directions' tail samples at x (shared_samples), or null to compute them here.
 cplx kernel_regular(const Flow& f, double x, cplx* logc_out, bool keep_direct_log = false,
                     const TailSample* ts = nullptr);
+
+// kernel_regular at ax > 0 and at -ax together (kr, logc: [0] at ax, [1] at -ax), with the
+// samples of each; the parts the two share (fixed by |x| or changing sign with x) made once.
+// The bits of two kernel_regular calls.
+void kernel_regular_pair(const Flow& f, double ax, bool keep_direct_log, const TailSample* ts_plus,
+                         const TailSample* ts_minus, cplx kr[2], cplx logc[2]);
+// log_coefficient at ax > 0 and at -ax together (p[0], p[1]), the same bits.
+void log_coefficient_pair(const Flow& f, double ax, cplx p[2]);
 
 // The kernel on the blade, split: Kr(x) = P(x) log|x| + R(x), P on [-1, 1], R on each side.
 struct KernelFit {

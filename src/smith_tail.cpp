@@ -177,6 +177,7 @@ TailSample tail_sample(const Flow& f, double x, int si, bool keep_direct_log)
     const bool expansion = f.n1 <= kDoubleTail && std::abs(ts.w.imag()) < pi && aq >= kDirectQ;
     ts.log_kept = keep_direct_log && !expansion;
     tail_sums(f, ts.q, ts.w, std::abs(x), ts.s, &ts.pole, ts.log_kept);
+    for (int j = 0; j <= f.jt; ++j) ts.hs[j] = f.hpow[j] * ts.s[j];
     ts.step = cutoff_step(f, x);
     ts.log_ax = std::log(std::abs(x));
     return ts;

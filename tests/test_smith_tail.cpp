@@ -164,3 +164,46 @@ TEST(SmithTail, OldTablesAreDroppedNotRefused)
     EXPECT_EQ(from_held, kernel_regular(first, x, &lc_own, false, nullptr));
     EXPECT_EQ(lc_held, lc_own);
 }
+
+// Expected: a point and its mirror made together (kernel_regular_pair, log_coefficient_pair:
+// the parts fixed by |x| or changing sign with x computed once) give each point's own bits,
+// those of kernel_regular and log_coefficient at that point (whose values test_smith checks
+// against the independent lattice methods; this checks that the pair hands each side its own
+// samples, polynomials and signs). Geometries: TP125 at an ordinary
+// phase (one propagating mode), at r = 31 (eleven explicit modes, all cut off) and at
+// beta = 5.0611, close enough to its acoustic resonance for a bordered mode; the high-Mach
+// point (five propagating modes); each with the log part subtracted and kept.
+// Tolerance: none (bit equality).
+TEST(SmithTail, MirroredPointsGiveEachPointsOwnBits)
+{
+    const struct {
+        Cascade c;
+        double beta;
+    } cases[] = {{cascade(0.8134, 29.75, 0.795, 1.79), 2.0 * kPi * 5.0 / 38.0},
+                 {cascade(0.8134, 29.75, 0.795, 1.79), 2.0 * kPi * 31.0 / 38.0},
+                 {cascade(0.8134, 29.75, 0.795, 1.79), 5.0611},
+                 {cascade(1.0, 40.0, 0.9, 4.0), 2.0 * kPi * 3.0 / 8.0 + 0.05}};
+    const Flow bordered = make_flow(cases[2].c, cases[2].beta);
+    ASSERT_FALSE(bordered.border.empty());
+    for (const auto& t : cases)
+        for (bool keep : {false, true}) {
+            const Flow f = make_flow(t.c, t.beta);
+            const std::shared_ptr<SharedTail> table = shared_tail(f, keep);
+            for (int k = 0; k < 81; k += 5) {
+                if (k % 3 == 1 || 2 * k + 1 >= 81) continue;  // sampled, x > 0
+                const double x = fit_point(0.0, 1.0, 1, k);
+                const TailSample* plus = shared_samples(*table, f, 1, 0, k);
+                const TailSample* minus = shared_samples(*table, f, 1, 1, 80 - k);
+                cplx kr[2], lc[2], lc_plus, lc_minus;
+                kernel_regular_pair(f, x, keep, plus, minus, kr, lc);
+                EXPECT_EQ(kr[0], kernel_regular(f, x, &lc_plus, keep, plus)) << "x " << x;
+                EXPECT_EQ(kr[1], kernel_regular(f, -x, &lc_minus, keep, minus)) << "x " << x;
+                EXPECT_EQ(lc[0], lc_plus) << "x " << x;
+                EXPECT_EQ(lc[1], lc_minus) << "x " << x;
+                cplx p[2];
+                log_coefficient_pair(f, x, p);
+                EXPECT_EQ(p[0], log_coefficient(f, x)) << "x " << x;
+                EXPECT_EQ(p[1], log_coefficient(f, -x)) << "x " << x;
+            }
+        }
+}
