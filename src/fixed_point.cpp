@@ -41,7 +41,11 @@ double fixed_point_next(FixedPointSearch& r, double lam, double f, double tolera
 {
     const bool shrank = std::fabs(f) <= 0.5 * std::fabs(r.f_prev);
     double secant = std::numeric_limits<double>::quiet_NaN();
-    if (f != r.f_prev) secant = lam - f * (lam - r.lam_prev) / (f - r.f_prev);
+    const bool newton = !r.evaluated && r.slope != 0.0;
+    if (newton)
+        secant = lam - f / r.slope;
+    else if (f != r.f_prev)
+        secant = lam - f * (lam - r.lam_prev) / (f - r.f_prev);
     const bool was_bracketed = r.bracket;
     record(r, lam, f);
     r.evaluated = true;
@@ -49,7 +53,7 @@ double fixed_point_next(FixedPointSearch& r, double lam, double f, double tolera
     r.lam_prev = lam;
     if (!r.bracket) {
         if (std::isfinite(secant) && secant > 0.0 &&
-            std::fabs(secant - lam) <= 2.0 * std::fabs(f) && shrank)
+            std::fabs(secant - lam) <= 2.0 * std::fabs(f) && (shrank || newton))
             return secant;
         return lam + f;
     }

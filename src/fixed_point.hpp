@@ -19,11 +19,16 @@ struct FixedPointSearch {
     double a = 0.0, fa = 0.0, b = 0.0, fb = 0.0;
     int side = 0;       // which end was kept last (Illinois: -1 a, +1 b)
     bool jump = false;  // the bracket closed with f of one sign at each end
+    // A slope df/dlam known before the first evaluation (0: none; the p-k
+    // search on Smith's coefficients takes that of its search on the
+    // interpolated ones): the first step is then Newton's, lam - f/slope.
+    double slope = 0.0;
 };
 
 // In:  the search, the evaluation (lam, f) just made (|f| above the caller's
 //      tolerance), the tolerance (relative, on lam).
-// Out: the next lam. The secant through the last two points; without a
+// Out: the next lam. The secant through the last two points (before any
+//      evaluation, with a known slope, the Newton step); without a
 //      bracket it is replaced by the fixed-point step lam + f when it is not
 //      finite and positive, longer than 2|f| (|g'| > 1/2), or the residual
 //      did not halve (the secant cycling across a kink of g); with a bracket

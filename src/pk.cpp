@@ -83,7 +83,8 @@ namespace {
 // One stage of consistent_mode: passes from lam (the search rf so far, the
 // shape to match; by_frequency: the first pass matches by frequency within
 // the start's nodal diameter instead) until lam settles to pk_tolerance;
-// returns the mode with pk_iterations the passes. With guide, the phases
+// returns the mode with pk_iterations the passes, rf.slope then the slope of
+// f through its last two evaluations (0 with one). With guide, the phases
 // having a series take its coefficients at lam (no coefficient computed).
 FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
                          const FlutterMode& start, double damping_frequency_ratio,
@@ -139,6 +140,9 @@ FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
             for (std::size_t r = 0; r < weight.size(); ++r)
                 weight[r] = std::max(start.harmonics[r], m.harmonics[r]);
         if (std::fabs(next - lam) <= pk_tolerance * lam) {
+            rf.slope = rf.evaluated && lam != rf.lam_prev
+                ? (next - lam - rf.f_prev) / (lam - rf.lam_prev)
+                : 0.0;
             m.pk_iterations = it;
             m.rfreq_mode = strips ? lam * c.rfreq : lam;  // IBLADE = 3: the reference strip's
             return m;
@@ -171,9 +175,10 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
         for (const PiecewiseSeries& s : guide->phase) guided = guided || !s.panels.empty();
     if (guided) {
         // The same search on the interpolated coefficients first; the exact
-        // one then starts at its end (no earlier point: a fixed-point step
-        // first) and matches by shape. If it fails, the exact search from the
-        // report form as without a guide.
+        // one then starts at its end (no earlier point: its first step is
+        // Newton's with the slope of f on the interpolant, or the fixed-point
+        // step without one) and matches by shape. If it fails, the exact
+        // search from the report form as without a guide.
         double lg = lam;
         std::vector<cplx> sg = shape;
         PkRoot rg = rf;
@@ -184,6 +189,7 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
             shape = sg;
             rf = PkRoot();
             rf.lam_prev = lam;
+            rf.slope = rg.slope;
             by_frequency = false;
         } catch (const NumericalFailure&) {}
     }

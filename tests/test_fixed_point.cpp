@@ -62,3 +62,29 @@ TEST(FixedPoint, AJumpOfGIsReportedWithItsBracket)
     EXPECT_GE(r.b, 1.0);
     EXPECT_LE(r.b - r.a, tol * r.b);
 }
+
+// g(lam) = 0.3 + 0.4 lam: the fixed point is 0.3 / 0.6 = 0.5 (closed form),
+// f = 0.3 - 0.6 lam. With the slope of f known before the first evaluation
+// (-0.6, as the p-k search takes it from its search on the interpolated
+// coefficients) the first step is Newton's and lands on 0.5 to rounding (a
+// few ulps of terms of size 1: 1e-15), so one step; without it the first
+// step is the fixed-point one (error times g' = 0.4), and more follow.
+TEST(FixedPoint, AKnownSlopeMakesTheFirstStepNewtons)
+{
+    auto g = [](double x) { return 0.3 + 0.4 * x; };
+    FixedPointSearch seeded;
+    seeded.lam_prev = 0.45;  // a start that is no evaluation, as the p-k stage's
+    seeded.slope = -0.6;
+    const double once = fixed_point_next(seeded, 0.45, g(0.45) - 0.45, 1e-12);
+    EXPECT_NEAR(once, 0.5, 1e-15);
+    FixedPointSearch plain;
+    plain.lam_prev = 0.45;
+    const double step = fixed_point_next(plain, 0.45, g(0.45) - 0.45, 1e-12);
+    EXPECT_NEAR(step, g(0.45), 1e-15);  // the fixed-point step
+    int steps = 0;
+    FixedPointSearch again;
+    again.lam_prev = 0.45;
+    again.slope = -0.6;
+    EXPECT_NEAR(iterate(g, 0.45, 1e-12, 20, again, steps), 0.5, 1e-12 * 0.5);
+    EXPECT_EQ(steps, 1);
+}
