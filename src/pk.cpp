@@ -60,6 +60,109 @@ bool can_reuse(const Case& c, const FlutterMode& m, const std::vector<PhaseResul
         m.harmonics.size() == reuse->size();
 }
 
+// In:  Z (n x n row-major) and a start: the vector y of a mode of a nearby
+//      matrix.
+// Out: the eigenvalue of Z that Rayleigh-quotient iteration reaches from y
+//      (y its vector, unit 2-norm):
+//      w = (Z - rho I)^-1 y, y = w/|w|, rho = y^H Z y, until |Z y - rho y| <=
+//      pk_screen_residual |Z|_F |y| (at most pk_screen_steps solves; then the
+//      last rho, a ranking estimate; converged then false). A singular
+//      Z - rho I makes rho exact.
+cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y,
+                         bool* converged = nullptr)
+{
+    if (converged) *converged = true;
+    const std::size_t nn = static_cast<std::size_t>(n);
+    double zf = 0.0;
+    for (const cplx& v : z) zf += std::norm(v);
+    zf = std::sqrt(zf);
+    std::vector<cplx> zy(nn);
+    LuFactors lu(n, std::vector<cplx>(nn * nn));
+    for (int step = 0;; ++step) {
+        double yy = 0.0;
+        for (const cplx& v : y) yy += std::norm(v);
+        const double ny = std::sqrt(yy);
+        if (!(ny > 0.0) || !std::isfinite(ny))
+            throw NumericalFailure("IPK = 1 screen: a mode's vector is zero or not finite");
+        for (cplx& v : y) v /= ny;
+        cplx q(0.0, 0.0);
+        for (std::size_t i = 0; i < nn; ++i) {
+            zy[i] = 0.0;
+            for (std::size_t k = 0; k < nn; ++k) zy[i] += z[i * nn + k] * y[k];
+            q += std::conj(y[i]) * zy[i];
+        }
+        const cplx rho = q;
+        double res = 0.0;
+        for (std::size_t i = 0; i < nn; ++i) res += std::norm(zy[i] - rho * y[i]);
+        if (std::sqrt(res) <= pk_screen_residual * zf) return rho;
+        if (step == pk_screen_steps) {
+            if (converged) *converged = false;
+            return rho;
+        }
+        for (std::size_t i = 0; i < nn; ++i)  // column-major Z - rho I
+            for (std::size_t k = 0; k < nn; ++k)
+                lu.a[i + k * nn] = z[i * nn + k] - (i == k ? rho : cplx(0.0, 0.0));
+        if (lu.factor("IPK = 1 screen Z - rho I", Singular::report) > 0)
+            return rho;  // Z - rho I singular: rho is an eigenvalue
+        lu.solve(y.data(), 1, "IPK = 1 screen Z - rho I");
+    }
+}
+
+// A pass on the interpolated coefficients after the first (consistent_mode):
+// the followed mode m by Rayleigh-quotient iteration from the last shape
+// instead of a full eigensolve; false (the eigensolve decides) when it does
+// not reach its residual or its vector's overlap |y_old^H y| is below
+// pk_follow_overlap. m as eigen_of's (the shape's largest component 1, its
+// harmonics and nodal diameter) but for the family shares: it only starts
+// the exact search.
+bool followed_by_rayleigh(const FlutterInput& in, const std::vector<cplx>& z,
+                          const std::vector<cplx>& shape, FlutterMode& m)
+{
+    std::vector<cplx> y = shape;
+    bool converged = false;
+    const cplx rho = rayleigh_eigenvalue(static_cast<int>(y.size()), z, y, &converged);
+    if (!converged || shape_overlap(shape, y) < pk_follow_overlap) return false;
+    m = flutter_mode_from_p(1.0 / rho - 1.0, in.fref_hz);  // Z y = y / Omega^2
+    m.nu = rho - 1.0;
+    std::size_t big = 0;
+    for (std::size_t k = 1; k < y.size(); ++k)
+        if (std::abs(y[k]) > std::abs(y[big])) big = k;
+    const cplx pivot = y[big];
+    m.shape.resize(y.size());
+    for (std::size_t k = 0; k < y.size(); ++k) m.shape[k] = y[k] / pivot;
+    m.shape[big] = cplx(1.0, 0.0);
+    m.harmonics = harmonic_strengths(m.shape, in.nmode);
+    const auto top = std::max_element(m.harmonics.begin(), m.harmonics.end());
+    m.nd = signed_nodal_diameter(static_cast<int>(top - m.harmonics.begin()) + 1, in.nblade);
+    return true;
+}
+
+// The followed mode among a full eigensolve's: first pass by_frequency, among
+// the modes of the start's nodal diameter the one most nearly consistent (its
+// frequency nearest lam/lam0; the report form's shapes of two branches near
+// coalescence are alike); else by shape (largest |y_old^H y_new|).
+FlutterMode matched_mode(const FlutterResult& res, const FlutterMode& start,
+                         const std::vector<cplx>& shape, bool by_frequency, double ratio)
+{
+    std::size_t best = 0;
+    double best_score = -1e300;
+    bool any_nd = false;
+    for (const FlutterMode& x : res.modes) any_nd = any_nd || x.nd == start.nd;
+    for (std::size_t j = 0; j < res.modes.size(); ++j) {
+        const FlutterMode& x = res.modes[j];
+        double score = shape_overlap(shape, x.shape);
+        if (by_frequency) {
+            if (any_nd && x.nd != start.nd) continue;
+            score = -std::fabs(std::sqrt(1.0 + x.p).real() - ratio);
+        }
+        if (score > best_score) {
+            best_score = score;
+            best = j;
+        }
+    }
+    return res.modes[best];
+}
+
 }  // namespace
 
 // In:  the case (RFREQ = lam0), its support compliance, a report-form mode
@@ -110,28 +213,10 @@ FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
                                              : skip ? reuse
                                                     : nullptr,
                                          fresh);
-        const FlutterResult res = eigen_of(in, assemble_z_pk(in, lam0));
-        // First pass: among the modes of the start's nodal diameter, the one
-        // most nearly consistent (its frequency nearest lam/lam0); the report
-        // form's shapes of two branches near coalescence are alike. Then the
-        // shape decides (largest |y_old^H y_new|).
-        std::size_t best = 0;
-        double best_score = -1e300;
-        bool any_nd = false;
-        for (const FlutterMode& x : res.modes) any_nd = any_nd || x.nd == start.nd;
-        for (std::size_t j = 0; j < res.modes.size(); ++j) {
-            const FlutterMode& x = res.modes[j];
-            double score = shape_overlap(shape, x.shape);
-            if (it == 1 && by_frequency) {
-                if (any_nd && x.nd != start.nd) continue;
-                score = -std::fabs(std::sqrt(1.0 + x.p).real() - lam / lam0);
-            }
-            if (score > best_score) {
-                best_score = score;
-                best = j;
-            }
-        }
-        FlutterMode m = res.modes[best];
+        const std::vector<cplx> z = assemble_z_pk(in, lam0);
+        FlutterMode m;
+        if (!(guide && it > 1 && followed_by_rayleigh(in, z, shape, m)))
+            m = matched_mode(eigen_of(in, z), start, shape, it == 1 && by_frequency, lam / lam0);
         const double next = lam0 * std::sqrt(1.0 + m.p).real();
         if (!std::isfinite(next) || !(next > 0.0))
             throw NumericalFailure("IPK = 1: a mode's frequency is not positive");
@@ -197,51 +282,6 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
                         by_frequency);
 }
 
-namespace {
-
-// In:  Z (n x n row-major) and a start: the vector y of a mode of a nearby
-//      matrix.
-// Out: the eigenvalue of Z that Rayleigh-quotient iteration reaches from y
-//      (y its vector, unit 2-norm):
-//      w = (Z - rho I)^-1 y, y = w/|w|, rho = y^H Z y, until |Z y - rho y| <=
-//      pk_screen_residual |Z|_F |y| (at most pk_screen_steps solves; then the
-//      last rho, a ranking estimate). A singular Z - rho I makes rho exact.
-cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y)
-{
-    const std::size_t nn = static_cast<std::size_t>(n);
-    double zf = 0.0;
-    for (const cplx& v : z) zf += std::norm(v);
-    zf = std::sqrt(zf);
-    std::vector<cplx> zy(nn);
-    LuFactors lu(n, std::vector<cplx>(nn * nn));
-    for (int step = 0;; ++step) {
-        double yy = 0.0;
-        for (const cplx& v : y) yy += std::norm(v);
-        const double ny = std::sqrt(yy);
-        if (!(ny > 0.0) || !std::isfinite(ny))
-            throw NumericalFailure("IPK = 1 screen: a mode's vector is zero or not finite");
-        for (cplx& v : y) v /= ny;
-        cplx q(0.0, 0.0);
-        for (std::size_t i = 0; i < nn; ++i) {
-            zy[i] = 0.0;
-            for (std::size_t k = 0; k < nn; ++k) zy[i] += z[i * nn + k] * y[k];
-            q += std::conj(y[i]) * zy[i];
-        }
-        const cplx rho = q;
-        double res = 0.0;
-        for (std::size_t i = 0; i < nn; ++i) res += std::norm(zy[i] - rho * y[i]);
-        if (std::sqrt(res) <= pk_screen_residual * zf || step == pk_screen_steps) return rho;
-        for (std::size_t i = 0; i < nn; ++i)  // column-major Z - rho I
-            for (std::size_t k = 0; k < nn; ++k)
-                lu.a[i + k * nn] = z[i * nn + k] - (i == k ? rho : cplx(0.0, 0.0));
-        if (lu.factor("IPK = 1 screen Z - rho I", Singular::report) > 0)
-            return rho;  // Z - rho I singular: rho is an eigenvalue
-        lu.solve(y.data(), 1, "IPK = 1 screen Z - rho I");
-    }
-}
-
-}  // namespace
-
 ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterMode>& modes,
                                        const std::vector<PhaseResult>& phases)
 {
@@ -259,9 +299,12 @@ ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterM
     }
     ScreenCoefficients out;
     out.phase.resize(c.nblade);
-    const std::vector<std::vector<double>> crossings = phase_resonance_crossings(
-        c, (1.0 - pk_screen_margin) * *std::min_element(lo.begin(), lo.end()),
-        (1.0 + pk_screen_margin) * *std::max_element(hi.begin(), hi.end()));
+    // The crossings on the bands and on their mirror images about w = 1.
+    const double low = (1.0 - pk_screen_margin) * *std::min_element(lo.begin(), lo.end());
+    const double high = (1.0 + pk_screen_margin) * *std::max_element(hi.begin(), hi.end());
+    const double floor = std::max(0.5 * low, std::min(low, 2.0 - high));
+    const std::vector<std::vector<double>> crossings =
+        phase_resonance_crossings(c, floor, std::max(high, 2.0 - low));
     SeriesRule rule;
     rule.start = pk_screen_start;
     rule.tolerance = pk_screen_tolerance;
@@ -275,6 +318,17 @@ ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterM
         std::vector<double> inner;
         for (double w : crossings[r])
             if (w > lo[r] * (1.0 + 1e-9) && w < hi[r] * (1.0 - 1e-9)) inner.push_back(w);
+        if (inner.empty() && lo[r] < 1.0 && hi[r] > 1.0) {
+            // One panel: centred on w = 1 if no crossing enters it, so that
+            // the report form's coefficients are every level's middle node.
+            const double d = std::max(1.0 - lo[r], hi[r] - 1.0);
+            bool clear = 1.0 - d >= floor;
+            for (double w : crossings[r]) clear = clear && !(w > 1.0 - d && w < 1.0 + d);
+            if (clear) {
+                lo[r] = 1.0 - d;
+                hi[r] = 1.0 + d;
+            }
+        }
         auto coefficients = [&](double w) {
             LeCoefficients le = phases[r].smith.c;
             if (w != 1.0) {

@@ -18,6 +18,11 @@ constexpr int pk_max_iterations = 100;
 // A phase whose harmonic in the followed mode is at most this (largest 1)
 // keeps the report form's coefficients (consistent_mode).
 constexpr double pk_phase_floor = 1e-10;
+// The passes on the screen's series after the first (consistent_mode) take
+// the followed mode by Rayleigh-quotient iteration from its last shape
+// (rayleigh_eigenvalue, as the screen) when that vector's overlap with the
+// shape is at least pk_follow_overlap; else by a full eigensolve.
+constexpr double pk_follow_overlap = 0.99;
 
 // The screen of NPK > 0 (screen_modes): a loose p-k iteration of every mode,
 // closed once a pass moves its lam by at most pk_screen_settle (relative), at
