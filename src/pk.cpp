@@ -65,10 +65,10 @@ bool can_reuse(const Case& c, const FlutterMode& m, const std::vector<PhaseResul
 // Out: the eigenvalue of Z that Rayleigh-quotient iteration reaches from y
 //      (y its vector, unit 2-norm):
 //      w = (Z - rho I)^-1 y, y = w/|w|, rho = y^H Z y, until |Z y - rho y| <=
-//      pk_screen_residual |Z|_F |y| (at most pk_screen_steps solves; then the
-//      last rho, a ranking estimate; converged then false). A singular
-//      Z - rho I makes rho exact.
-cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y,
+//      residual |Z|_F |y| (at most pk_screen_steps solves; then the last rho,
+//      a ranking estimate; converged then false). A singular Z - rho I makes
+//      rho exact.
+cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y, double residual,
                          bool* converged = nullptr)
 {
     if (converged) *converged = true;
@@ -94,7 +94,7 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y
         const cplx rho = q;
         double res = 0.0;
         for (std::size_t i = 0; i < nn; ++i) res += std::norm(zy[i] - rho * y[i]);
-        if (std::sqrt(res) <= pk_screen_residual * zf) return rho;
+        if (std::sqrt(res) <= residual * zf) return rho;
         if (step == pk_screen_steps) {
             if (converged) *converged = false;
             return rho;
@@ -108,19 +108,20 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y
     }
 }
 
-// A pass on the interpolated coefficients after the first (consistent_mode):
-// the followed mode m by Rayleigh-quotient iteration from the last shape
-// instead of a full eigensolve; false (the eigensolve decides) when it does
-// not reach its residual or its vector's overlap |y_old^H y| is below
-// pk_follow_overlap. m as eigen_of's (the shape's largest component 1, its
-// harmonics and nodal diameter) but for the family shares: it only starts
-// the exact search.
+// A pass that matches by shape (follow_stage): the followed mode m by
+// Rayleigh-quotient iteration from the last shape instead of a full
+// eigensolve; false (the eigensolve decides) when it does not reach its
+// residual or its vector's overlap |y_old^H y| is below pk_follow_overlap.
+// m as eigen_of's (the shape's largest component 1, its harmonics and nodal
+// diameter) but for the family shares: a consistent mode is taken from the
+// eigensolve (follow_stage).
 bool followed_by_rayleigh(const FlutterInput& in, const std::vector<cplx>& z,
                           const std::vector<cplx>& shape, FlutterMode& m)
 {
     std::vector<cplx> y = shape;
     bool converged = false;
-    const cplx rho = rayleigh_eigenvalue(static_cast<int>(y.size()), z, y, &converged);
+    const cplx rho =
+        rayleigh_eigenvalue(static_cast<int>(y.size()), z, y, pk_follow_residual, &converged);
     if (!converged || shape_overlap(shape, y) < pk_follow_overlap) return false;
     m = flutter_mode_from_p(1.0 / rho - 1.0, in.fref_hz);  // Z y = y / Omega^2
     m.nu = rho - 1.0;
@@ -187,8 +188,11 @@ namespace {
 // shape to match; by_frequency: the first pass matches by frequency within
 // the start's nodal diameter instead) until lam settles to pk_tolerance;
 // returns the mode with pk_iterations the passes, rf.slope then the slope of
-// f through its last two evaluations (0 with one). With guide, the phases
-// having a series take its coefficients at lam (no coefficient computed).
+// f through its last two evaluations (0 with one). The passes that match by
+// shape take the mode by Rayleigh-quotient iteration (followed_by_rayleigh),
+// and the last, without guide, the eigensolve's mode of its vector. With
+// guide, the phases having a series take its coefficients at lam (no
+// coefficient computed).
 FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
                          const FlutterMode& start, double damping_frequency_ratio,
                          const std::vector<PhaseResult>* reuse, const ScreenCoefficients* guide,
@@ -214,9 +218,10 @@ FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
                                                     : nullptr,
                                          fresh);
         const std::vector<cplx> z = assemble_z_pk(in, lam0);
+        const bool first = it == 1 && by_frequency;
         FlutterMode m;
-        if (!(guide && it > 1 && followed_by_rayleigh(in, z, shape, m)))
-            m = matched_mode(eigen_of(in, z), start, shape, it == 1 && by_frequency, lam / lam0);
+        const bool quick = !first && followed_by_rayleigh(in, z, shape, m);
+        if (!quick) m = matched_mode(eigen_of(in, z), start, shape, first, lam / lam0);
         const double next = lam0 * std::sqrt(1.0 + m.p).real();
         if (!std::isfinite(next) || !(next > 0.0))
             throw NumericalFailure("IPK = 1: a mode's frequency is not positive");
@@ -228,6 +233,9 @@ FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
             rf.slope = rf.evaluated && lam != rf.lam_prev
                 ? (next - lam - rf.f_prev) / (lam - rf.lam_prev)
                 : 0.0;
+            // The consistent mode (not the start of another search) is the
+            // eigensolve's, the one of the iteration's vector.
+            if (quick && !guide) m = matched_mode(eigen_of(in, z), start, m.shape, false, 1.0);
             m.pk_iterations = it;
             m.rfreq_mode = strips ? lam * c.rfreq : lam;  // IBLADE = 3: the reference strip's
             return m;
@@ -415,7 +423,8 @@ void screen_pass(const Case& c, const std::vector<double>& support,
         ++passes;
         for (std::size_t k = g; k < e; ++k) {
             ScreenTrack& m = t[order[k]];
-            const cplx rho = rayleigh_eigenvalue(static_cast<int>(m.y.size()), z, m.y);
+            const cplx rho =
+                rayleigh_eigenvalue(static_cast<int>(m.y.size()), z, m.y, pk_screen_residual);
             const cplx pg = 1.0 / rho - 1.0;  // Z y = y / Omega^2, 1 + p = Omega^2
             const double d = m.lam - at, span = at - m.root.lam_prev;
             m.p = d == 0.0 || span == 0.0 ? pg : pg + d * (pg - m.p) / span;

@@ -18,11 +18,13 @@ constexpr int pk_max_iterations = 100;
 // A phase whose harmonic in the followed mode is at most this (largest 1)
 // keeps the report form's coefficients (consistent_mode).
 constexpr double pk_phase_floor = 1e-10;
-// The passes on the screen's series after the first (consistent_mode) take
-// the followed mode by Rayleigh-quotient iteration from its last shape
-// (rayleigh_eigenvalue, as the screen) when that vector's overlap with the
-// shape is at least pk_follow_overlap; else by a full eigensolve.
+// The passes of consistent_mode that match by shape take the followed mode
+// by Rayleigh-quotient iteration from its last shape (rayleigh_eigenvalue, as
+// the screen, stopped at a residual of pk_follow_residual |Z|_F) when that
+// vector's overlap with the shape is at least pk_follow_overlap; else by a
+// full eigensolve (the consistent mode is the eigensolve's, at its lam).
 constexpr double pk_follow_overlap = 0.99;
+constexpr double pk_follow_residual = 1e-12;
 
 // The screen of NPK > 0 (screen_modes): a loose p-k iteration of every mode,
 // closed once a pass moves its lam by at most pk_screen_settle (relative), at
@@ -33,7 +35,7 @@ constexpr double pk_follow_overlap = 0.99;
 constexpr double pk_screen_settle = 1e-3;
 constexpr int pk_screen_passes = 10;
 constexpr double pk_screen_width = 3e-3;
-constexpr double pk_screen_residual = 1e-12;
+constexpr double pk_screen_residual = 1e-8;
 constexpr int pk_screen_steps = 8;
 // The screen's coefficients (IBLADE 1, 2; screen_modes): the Smith
 // coefficients of a phase present in more than pk_screen_exact_modes modes
