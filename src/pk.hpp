@@ -45,7 +45,7 @@ constexpr int pk_screen_steps = 8;
 // pk_screen_max_intervals), the range widened by pk_screen_margin of its width.
 constexpr int pk_screen_exact_modes = 2;
 constexpr int pk_screen_start = 1;
-constexpr double pk_screen_tolerance = 1e-2;
+constexpr double pk_screen_tolerance = 2e-2;
 constexpr int pk_screen_max_intervals = 16;
 constexpr double pk_screen_margin = 0.1;
 
@@ -64,7 +64,8 @@ struct PkScreen {
 // (phase[r - 1]; no panels: computed exactly at each group's lam) when the
 // phase is present (harmonic above pk_phase_floor) in more than
 // pk_screen_exact_modes modes; on the hull of 1 and those modes' report-form
-// w, widened by pk_screen_margin of its width on each side but w = 1's;
+// w, widened by pk_screen_margin of its width on each side but w = 1's (and,
+// holding no crossing, centred on w = 1 if no crossing enters the wider band);
 // panels split at the phase's own resonance crossings (branch ends), each by
 // the rule of pk_screen_start (the report form's coefficients where a node is
 // w = 1).
