@@ -23,7 +23,7 @@ constexpr double pk_phase_floor = 1e-10;
 // the screen, stopped at a residual of pk_follow_residual |Z|_F) when that
 // vector's overlap with the shape is at least pk_follow_overlap; else by a
 // full eigensolve (the consistent mode is the eigensolve's, at its lam).
-constexpr double pk_follow_overlap = 0.99;
+constexpr double pk_follow_overlap = 0.9;
 constexpr double pk_follow_residual = 1e-12;
 
 // The screen of NPK > 0 (screen_modes): a loose p-k iteration of every mode,
