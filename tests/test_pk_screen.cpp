@@ -200,3 +200,28 @@ TEST(PkScreen, MistunedTp125LeastStableAsNpk0)
     for (const FlutterMode& m : r1.eigen.modes) consistent += m.pk_iterations > 0;
     EXPECT_EQ(consistent, 1);
 }
+
+// Expected: on the mistuned TP125 deck a phase with no crossing near its band
+// has the band centred on w = 1 (lo + hi = 2), so w = 1 is the middle node of
+// its Lobatto levels and the series there returns the report form's
+// coefficients: an interpolant at its node, to the rounding of the Chebyshev
+// sums (a few ulps of terms of size 1: 1e-13). Such a phase then costs two
+// coefficient sets when its first level passes (lo and hi; w = 1 is free).
+TEST(PkScreen, CentredBandTakesTheReportFormAtItsMiddleNode)
+{
+    const Case c = reference_pk_case("fig13_tp125_mistuned.nml", 1, 1);
+    const CaseResult r = report_form(c);
+    const ScreenCoefficients sc = screen_coefficients(c, r.eigen.modes, r.phases);
+    int centred = 0;
+    for (int k = 0; k < c.nblade; ++k) {
+        const PiecewiseSeries& s = sc.phase[k];
+        if (s.panels.size() != 1 || std::fabs(s.lo() + s.hi() - 2.0) > 1e-12) continue;
+        ++centred;
+        std::vector<cplx> v;
+        series_at(s, 1.0, v);
+        const LeCoefficients& e = r.phases[k].smith.c;
+        const cplx want[4] = {e.cfa, e.cma, e.cfq, e.cmq};
+        for (int j = 0; j < 4; ++j) EXPECT_NEAR(std::abs(v[j] - want[j]), 0.0, 1e-13) << k;
+    }
+    EXPECT_GT(centred, c.nblade / 2);
+}
