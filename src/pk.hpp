@@ -18,6 +18,13 @@ constexpr int pk_max_iterations = 100;
 // A phase whose harmonic in the followed mode is at most this (largest 1)
 // keeps the report form's coefficients (consistent_mode).
 constexpr double pk_phase_floor = 1e-10;
+// The passes of consistent_mode that match by shape take the followed mode
+// by Rayleigh-quotient iteration from its last shape (rayleigh_eigenvalue, as
+// the screen, stopped at a residual of pk_follow_residual |Z|_F) when that
+// vector's overlap with the shape is at least pk_follow_overlap; else by a
+// full eigensolve (the consistent mode is the eigensolve's, at its lam).
+constexpr double pk_follow_overlap = 0.9;
+constexpr double pk_follow_residual = 1e-12;
 
 // The screen of NPK > 0 (screen_modes): a loose p-k iteration of every mode,
 // closed once a pass moves its lam by at most pk_screen_settle (relative), at
@@ -28,7 +35,7 @@ constexpr double pk_phase_floor = 1e-10;
 constexpr double pk_screen_settle = 1e-3;
 constexpr int pk_screen_passes = 10;
 constexpr double pk_screen_width = 3e-3;
-constexpr double pk_screen_residual = 1e-12;
+constexpr double pk_screen_residual = 1e-8;
 constexpr int pk_screen_steps = 8;
 // The screen's coefficients (IBLADE 1, 2; screen_modes): the Smith
 // coefficients of a phase present in more than pk_screen_exact_modes modes
@@ -38,7 +45,7 @@ constexpr int pk_screen_steps = 8;
 // pk_screen_max_intervals), the range widened by pk_screen_margin of its width.
 constexpr int pk_screen_exact_modes = 2;
 constexpr int pk_screen_start = 1;
-constexpr double pk_screen_tolerance = 1e-2;
+constexpr double pk_screen_tolerance = 2e-2;
 constexpr int pk_screen_max_intervals = 16;
 constexpr double pk_screen_margin = 0.1;
 
@@ -57,7 +64,8 @@ struct PkScreen {
 // (phase[r - 1]; no panels: computed exactly at each group's lam) when the
 // phase is present (harmonic above pk_phase_floor) in more than
 // pk_screen_exact_modes modes; on the hull of 1 and those modes' report-form
-// w, widened by pk_screen_margin of its width on each side but w = 1's;
+// w, widened by pk_screen_margin of its width on each side but w = 1's (and,
+// holding no crossing, centred on w = 1 if no crossing enters the wider band);
 // panels split at the phase's own resonance crossings (branch ends), each by
 // the rule of pk_screen_start (the report form's coefficients where a node is
 // w = 1).
