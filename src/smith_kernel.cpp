@@ -424,16 +424,17 @@ MF_SIMD_CLONES KernelFit fit_kernel(const Flow& f)
     // (kernel_regular_pair); one only side 1 asks for, on side 1 alone.
     std::vector<cplx> at[kFitLevels][2];
     auto make_level = [&](int l, bool both) {
-        const int n = fit_level(l).n;
+        const FitLevel& level = fit_level(l);
+        const int n = level.n;
         for (int sd = 0; sd < 2; ++sd) at[l][sd].assign(size_t(n), 0.0);
         for (int q = 0; q < n; ++q) {
             if (l > 0 && q % 3 == 1) continue;  // the level before's point
             const int m = n - 1 - q;            // side 1's mirror of side 0's point q
-            const double xm = fit_point(-1.0, 0.0, l, m);
+            const double xm = fit_point(level, -1.0, 0.0, m);
             const TailSample* t1 = shared_samples(*tail, f, l, 1, m);
             cplx kr[2], lc[2];
             if (both) {
-                const double x = fit_point(0.0, 1.0, l, q);
+                const double x = fit_point(level, 0.0, 1.0, q);
                 if (xm != -x) throw std::logic_error("fit_kernel: fit points not mirrored");
                 const TailSample* t0 = shared_samples(*tail, f, l, 0, q);
                 kernel_regular_pair(f, x, truncated, t0, t1, kr, lc);

@@ -198,9 +198,13 @@ constexpr double kFitTol = 1e-14;
 
 // Point k of the fit's level l (n = 27 * 3^l first-kind points) on [lo, hi]: the one
 // formula for every sampler of a fit, so that shared tabulations see the same x.
+inline double fit_point(const FitLevel& level, double lo, double hi, int k)
+{
+    return 0.5 * (lo + hi) + 0.5 * (hi - lo) * level.tab[size_t(2 * k + 1)];
+}
 inline double fit_point(double lo, double hi, int l, int k)
 {
-    return 0.5 * (lo + hi) + 0.5 * (hi - lo) * fit_level(l).tab[size_t(2 * k + 1)];
+    return fit_point(fit_level(l), lo, hi, k);
 }
 
 // Chebyshev interpolant of fn(x, l, k) (x = fit_point(lo, hi, l, k)) on [lo, hi] from
@@ -222,7 +226,7 @@ template <class Fn>
                 w[k] = v[k / 3];
                 continue;
             }
-            w[k] = fn(fit_point(lo, hi, l, k), l, k);
+            w[k] = fn(fit_point(level, lo, hi, k), l, k);
         }
         v.swap(w);
         s.c.assign(n, 0.0);
