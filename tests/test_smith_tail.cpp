@@ -30,6 +30,14 @@ Cascade cascade(double gap, double staggr_deg, double mach, double lam)
     return c;
 }
 
+// A cascade at one interblade phase; TP125's cascade and bench_smith's high-Mach hard point.
+struct Phase {
+    Cascade c;
+    double beta;
+};
+const Cascade kTp125 = cascade(0.8134, 29.75, 0.795, 1.79);
+const Cascade kHighMach = cascade(1.0, 40.0, 0.9, 4.0);
+
 using LCplx = std::complex<long double>;
 
 // sum_{N >= n1} q^N / N^j, j = 0..J, term by term in long double from q = e^w (w as the sample
@@ -105,12 +113,9 @@ double worst_ratio(const Cascade& c, double beta, int* checked)
 // s/c 1, STAGGR 40: rad/h > 1.25, a lowered tail order).
 TEST(SmithTail, SamplesMatchLongDoubleDirectSums)
 {
-    const struct {
-        Cascade c;
-        double beta;
-    } cases[] = {{cascade(0.8134, 29.75, 0.795, 1.79), 2.0 * kPi * 31.0 / 38.0},
-                 {cascade(0.8134, 29.75, 0.795, 1.79), 2.0 * kPi * 8.0 / 38.0},
-                 {cascade(1.0, 40.0, 0.9, 4.0), 2.0 * kPi * 3.0 / 8.0 + 0.05}};
+    const Phase cases[] = {{kTp125, 2.0 * kPi * 31.0 / 38.0},
+                           {kTp125, 2.0 * kPi * 8.0 / 38.0},
+                           {kHighMach, 2.0 * kPi * 3.0 / 8.0 + 0.05}};
     for (const auto& t : cases) {
         int checked = 0;
         const double ratio = worst_ratio(t.c, t.beta, &checked);
@@ -125,7 +130,7 @@ TEST(SmithTail, SamplesMatchLongDoubleDirectSums)
 // it). Tolerance: none (bit equality).
 TEST(SmithTail, SharedSamplesGiveTheKernelsOwnBits)
 {
-    const Cascade c = cascade(0.8134, 29.75, 0.795, 1.79);
+    const Cascade c = kTp125;
     const Flow f = make_flow(c, 2.0 * kPi * 5.0 / 38.0);
     const std::shared_ptr<SharedTail> table = shared_tail(f, false);
     ASSERT_TRUE(table);
@@ -176,13 +181,10 @@ TEST(SmithTail, OldTablesAreDroppedNotRefused)
 // Tolerance: none (bit equality).
 TEST(SmithTail, MirroredPointsGiveEachPointsOwnBits)
 {
-    const struct {
-        Cascade c;
-        double beta;
-    } cases[] = {{cascade(0.8134, 29.75, 0.795, 1.79), 2.0 * kPi * 5.0 / 38.0},
-                 {cascade(0.8134, 29.75, 0.795, 1.79), 2.0 * kPi * 31.0 / 38.0},
-                 {cascade(0.8134, 29.75, 0.795, 1.79), 5.0611},
-                 {cascade(1.0, 40.0, 0.9, 4.0), 2.0 * kPi * 3.0 / 8.0 + 0.05}};
+    const Phase cases[] = {{kTp125, 2.0 * kPi * 5.0 / 38.0},
+                           {kTp125, 2.0 * kPi * 31.0 / 38.0},
+                           {kTp125, 5.0611},
+                           {kHighMach, 2.0 * kPi * 3.0 / 8.0 + 0.05}};
     const Flow bordered = make_flow(cases[2].c, cases[2].beta);
     ASSERT_FALSE(bordered.border.empty());
     for (const auto& t : cases)
