@@ -187,10 +187,12 @@ MF_SIMD_CLONES void tail_coefficients(Flow& f, int si)
     // e_n = (y/n) sum_k k eps_k e_{n-k}; then F_j = sum_k a_k e_{j-k}
     cplx E[kTailOrder + 1][kTailOrder + 1] = {};
     E[0][0] = 1.0;
-    for (int n = 1; n <= f.jt; ++n)
+    for (int n = 1; n <= f.jt; ++n) {
         for (int k = 1; k <= n; ++k)
             for (int d = 1; d <= n - k + 1; ++d)
-                E[n][d] += times(double(k) * f.te[si][k], E[n - k][d - 1]) / double(n);
+                E[n][d] += times(double(k) * f.te[si][k], E[n - k][d - 1]);
+        for (int d = 1; d <= n; ++d) E[n][d] /= double(n);
+    }
     for (int side = 0; side < 2; ++side)
         for (int d = 0; d <= kTailOrder; ++d)
             for (int j = 0; j < kWeightLanes; ++j) {
@@ -313,6 +315,7 @@ Flow flow_constants(const Cascade& c, double beta_in)
     f.del = f.M * f.lam * std::sqrt(f.a2) / (f.bm * f.bm);
     f.phi = f.M * f.M * f.lam / (f.bm * f.bm);
     f.h = 2.0 * pi / f.s;
+    f.rs = 1.0 / f.s;
     f.hpow[0] = 1.0;
     for (int j = 1; j <= kTailOrder; ++j) f.hpow[j] = f.hpow[j - 1] / f.h;
     f.c0 = -f.bm / (2.0 * pi);

@@ -200,7 +200,8 @@ template <bool Keep>
     cplx sum = explicit_sum(f, x, side, mp);
     cplx polecoef = 0.0;
     cplx polereg = 0.0;
-    cplx logc = 0.0;
+    cplx tail = 0.0, logc = 0.0;  // both directions, then times 1/s
+    const double rx = 1.0 / x;
     // psi = phi x + u* zeta_sigma: Re psi is the same in both directions, Im psi = sigma u* y,
     // so e^{i psi/2} = e^{-Im psi/2} e^{i a} and sin(psi/2) = sin a cosh b + i cos a sinh b
     // (a = Re psi/2, b = Im psi/2) share one sine and cosine of a (the products glibc's complex
@@ -212,11 +213,11 @@ template <bool Keep>
         const cplx acc = tail_direction(f, side, si, ts[si], mp.y, &pole, &log_kept);
         const cplx ehalf(mp.r[si] * ca, mp.r[si] * sa);
         const cplx epsi = times(ehalf, ehalf);
-        sum += times(epsi, acc) / f.s;
-        if (!log_kept) logc += times(epsi, poly_at(f.lsplit[side][si], x)) / f.s;
+        tail += times(epsi, acc);
+        if (!log_kept) logc += times(epsi, poly_at(f.lsplit[side][si], x));
         if (pole != 0.0) {
             // (1/s) e^{i psi} F0 (-1/w) = p/x e^{i psi}, p = -(1/s) F0 x/w (constant)
-            const cplx p = f.ta[side][si][0] * pole * x / f.s;
+            const cplx p = f.ta[side][si][0] * pole * (x * f.rs);
             polecoef += p;
             if (!mp.have_hyp[si]) {
                 const double sigma = si == 0 ? 1.0 : -1.0;
@@ -225,15 +226,17 @@ template <bool Keep>
                 mp.sh[si] = std::sinh(b);
                 mp.have_hyp[si] = true;
             }
-            polereg += p * ehalf * 2.0 * kI * cplx(mp.ch[si] * sa, mp.sh[si] * ca) / x;
+            polereg += p * ehalf * 2.0 * kI * cplx(mp.ch[si] * sa, mp.sh[si] * ca) * rx;
         }
     }
+    sum += tail * f.rs;
+    logc *= f.rs;
     if (polecoef != 0.0) {
         if (std::norm(polecoef - f.c0) > kPoleCheck * std::norm(f.c0))
             throw NumericalFailure("smith: Cauchy coefficient of the modal tail is inconsistent");
         sum += polereg;
     } else {
-        sum -= f.c0 / x;
+        sum -= f.c0 * rx;
     }
     if (x > 0.0) sum += f.rv * exp_polar(-kI * (f.lam * x));
     *logc_out = logc;
@@ -268,7 +271,7 @@ template <bool Keep>
     cplx sum = 0.0;
     for (int si = 0; si < 2; ++si)
         sum += cplx(r[si] * cs[0], r[si] * (sg * cs[1])) * poly_at(f.lsplit[side][si], x);
-    return cplx(cs[2], sg * cs[3]) * sum / f.s;
+    return cplx(cs[2], sg * cs[3]) * sum * f.rs;
 }
 
 // The parts of P at ax = |x| shared by x and -x (see MirrorParts).

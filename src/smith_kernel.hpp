@@ -61,6 +61,7 @@ struct Mode {
 struct Flow {
     double s, sx, cx, M, lam, beta;
     double a2, bm, kc, del, phi, h, ustar, c0;
+    double rs;                    // 1/s (the kernel's samples multiply by it)
     double hpow[kTailOrder + 1];  // h^-j, j = 0..kTailOrder, by repeated division by h
     cplx rv;                      // wake coefficient of e^{-i lam x}, x > 0
     int n1 = 2;                   // explicit modes |n| < n1
