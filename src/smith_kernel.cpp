@@ -51,10 +51,11 @@ constexpr int kPhaseRestart = 16;
     }
 }
 
-// The parts of Kr at x that are fixed by |x| or change sign with x, made once for a point
-// and its mirror -x (kernel_regular_pair): at -x each is the negation or the conjugate of its
-// value at |x|, bit for bit (the arguments of exp, sin and cos are exact negations, sin and
-// sinh are odd and cos and cosh even in glibc, and conjugation commutes with the products).
+// The parts of Kr at x that are fixed by |x| or change sign with x, made at |x| for a point,
+// or once for a point and its mirror -x (kernel_regular_pair): at -x the even ones are the
+// same and the odd ones the negation or the conjugate of their values at |x|, bit for bit (the
+// angles at -x are exact negations, glibc's sin is odd and cos even, y and so e^{-b}, cosh b
+// and sinh b do not change, and conjugation commutes with the products).
 struct MirrorParts {
     const cplx* phase = nullptr;    // cut-off modes' phases e^{i Re aX |x|} (cutoff_phases)
     const double* decay = nullptr;  // e^{Re(i aX+) |x|} of the ordinary cut-off modes
