@@ -7,9 +7,9 @@
 // (--benchmark_filter=DomainGrid), the whole 240-point domain grid (M 0 to 0.95, s/c 0.3 to
 // 1.2, STAGGR 10 to 70, lam 0.3 to 4, 8 phases each), which counts the points that fail.
 // Figures (callgrind instructions per pass, tables built; docs/theory.md §4.14 Cost, §4.16):
-// Tp125Converged 107.0 M -> 60.2 M -> 46.2 M (7.6 ms -> 5.2 ms -> 3.8 ms of CPU on one core, the
-// other core busy; the aim is 4 ms), Tp125Legacy/5 97.7 M -> 43.5 M, /4 108.5 M -> 48.2 M,
-// HardHighMach 74.7 M -> 40.2 M, HardTightStagger/0 3.57 G -> 2.31 G (/90: 2.8-3.4 s of CPU
+// Tp125Converged 107.0 M -> 60.2 M -> 45.9 M (7.6 ms -> 5.2 ms -> 3.65 ms of CPU on one core,
+// the other core busy; the aim is 4 ms), Tp125Legacy/5 97.7 M -> 43.2 M, /4 108.5 M -> 47.9 M,
+// HardHighMach 74.7 M -> 40.3 M, HardTightStagger/0 3.57 G -> 2.31 G (/90: 2.8-3.4 s of CPU
 // either way); LargeGapPhase (one phase again and again, so its shared long-double tail sums
 // are computed once) converged 3.06 ms -> 0.58 ms, legacy 4.24 ms -> 1.76 ms. The coefficients
 // within 5e-13 of the earlier revisions at TP125 and the hard points.
