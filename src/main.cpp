@@ -66,6 +66,35 @@ std::string check_options(const po::variables_map& vm, const RunOptions& run)
     return "";
 }
 
+// A command-line error of boost::program_options, in main's words. Boost
+// names an option by its long form whatever was typed ("-o" alone gives
+// "option '--listing'"), so an option with a short form is named by both.
+std::string option_error_text(const po::error& e, const po::options_description& opts)
+{
+    const std::string help = "\n(mistflut --help lists the options)";
+    const auto* named = dynamic_cast<const po::error_with_option_name*>(&e);
+    const std::string canonical = named ? named->get_option_name() : "";  // "--listing"
+    const po::option_description* od =
+        canonical.size() > 2 ? opts.find_nothrow(canonical.substr(2), false) : nullptr;
+    if (!od) return std::string("mistflut: error: ") + e.what() + help;
+    const std::string shown =
+        od->canonical_display_name(po::command_line_style::allow_dash_for_short);
+    const bool both = shown.size() == 2 && shown[0] == '-';  // "-o"; else the bare long name
+    const std::string names = both ? shown + " (" + canonical + ")" : canonical;
+    const auto* syntax = dynamic_cast<const po::invalid_command_line_syntax*>(&e);
+    if (syntax && syntax->kind() == po::invalid_syntax::missing_parameter) {
+        const std::string value = od->semantic()->name();  // "FILE"
+        return "mistflut: error: " + names + " is given no " + value + "; allowed " +
+            (both ? shown + " " + value + " or " : std::string()) + canonical + " " + value + help;
+    }
+    std::string text = e.what();
+    const std::string quoted = "'" + canonical + "'";
+    const std::size_t at = text.find(quoted);
+    if (both && at != std::string::npos)
+        text.replace(at, quoted.size(), "'" + shown + "' or " + quoted);
+    return "mistflut: error: " + text + help;
+}
+
 // Where the other ranks' messages go: nowhere (rank 0 prints them).
 std::ostream& quiet_stream()
 {
@@ -120,7 +149,7 @@ int main(int argc, char** argv)
             vm);
         po::notify(vm);
     } catch (const po::error& e) {
-        err << "mistflut: error: " << e.what() << "\n(mistflut --help lists the options)\n";
+        err << option_error_text(e, opts) << "\n";
         return exit_bad_input;
     }
     if (vm.count("help")) {

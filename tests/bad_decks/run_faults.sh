@@ -415,8 +415,22 @@ options)
     run 2 - good.deck -
     stderr_is "mistflut: error: standard input (-) is given 2 times; allowed '-' once among the decks (standard input can be read only once)"
     no_stdout
-    run 2 -o
-    stderr_has "'--listing' is missing"
+    # An option without its value is named as typed and in its other form
+    # (boost names only the long one, '--listing' for a bare -o), with what
+    # it takes; likewise an option given twice.
+    for opt in -o --listing; do
+        run 2 good.deck "$opt"
+        stderr_is "mistflut: error: -o (--listing) is given no FILE; allowed -o FILE or --listing FILE
+(mistflut --help lists the options)"
+        no_stdout
+    done
+    run 2 good.deck --csv
+    stderr_is "mistflut: error: --csv is given no DIR; allowed --csv DIR
+(mistflut --help lists the options)"
+    run 2 -o a.lst --listing b.lst good.deck
+    stderr_is "mistflut: error: option '-o' or '--listing' cannot be specified more than once
+(mistflut --help lists the options)"
+    no_stdout
     run 2 missing.deck
     stderr_is "missing.deck: error: cannot read the deck: No such file or directory"
     mkdir adir
