@@ -45,6 +45,9 @@ struct Case {
     std::vector<nml::Warning> warnings;  // what the reader let pass but doubts (card fields)
     bool converged_by_option = false;    // ICONV = 1 set by --converged, not by the deck
     bool ncoll_by_option = false;        // NCOLL set by --ncoll, not by the deck
+    // The variables the deck left out whose value the table's rule made, not a
+    // number of the table: FREF (the mean of FBLADE), FRING (FREF).
+    std::vector<std::string> by_rule;
 
     // Blades
     int nblade = 0;             // N
@@ -213,6 +216,11 @@ int index_last(const DeckVariable& v, int nblade);
 
 // Text of the table for people, all from deck_variables():
 std::string default_text(const DeckVariable& v);  // "1", "required if IAERO=1", "' '"
+// The value a variable's rule gives it when the deck leaves it out, in the
+// table's words: the rule up to ", else" ("mean of FBLADE" of FREF's "mean of
+// FBLADE, else required"; "FREF" of FRING's). The listing's INPUT echo adds it
+// to a value the case took from its rule (Case::by_rule).
+std::string rule_value_text(const DeckVariable& v);
 std::string allowed_text(const DeckVariable& v);  // "0 <= MACH < 1", "one of RFREQ, ... or blank"
 std::string type_text(const DeckVariable& v);     // "int", "real", "complex", "string"
 std::string generic_name(const DeckVariable& v);  // "GAMMA(k)", "ASUP(k,l)", "QMODE(j,m)"

@@ -454,6 +454,7 @@ void Builder::assemble_blades(Case& c)
     double sum = 0.0;
     for (double x : f) sum += x;
     c.fref_hz = has("FREF") ? real("FREF") : sum / n_;
+    if (!has("FREF")) c.by_rule.push_back("FREF");
     if (!std::isfinite(c.fref_hz))
         bad_.add(first_of("FBLADE")->value.pos,
                  "FREF = mean of FBLADE = " + real_text(c.fref_hz) +
@@ -520,6 +521,7 @@ Case Builder::assemble()
     c.ksupp = real("KSUPP");
     c.kblade = real("KBLADE");
     c.fring_hz = has("FRING") ? real("FRING") : c.fref_hz;  // the table's rule: FREF
+    if (!has("FRING")) c.by_rule.push_back("FRING");
     c.nharm = static_cast<int>(integer("NHARM"));
     if (c.imech == 3) {
         c.asup.assign(static_cast<std::size_t>(n_) * n_, 0.0);

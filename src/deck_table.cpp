@@ -367,6 +367,12 @@ std::string default_text(const DeckVariable& v)
     return real_text(v.value);
 }
 
+std::string rule_value_text(const DeckVariable& v)
+{
+    const std::string rule = v.rule ? v.rule : "";
+    return rule.substr(0, rule.find(", else"));
+}
+
 std::vector<std::string> sweep_names()
 {
     std::vector<std::string> names;

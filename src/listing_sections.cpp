@@ -29,8 +29,10 @@ std::string input_echo(const Case& c)
     auto iv = [&](const char* name, long long v, const std::string& meaning) {
         line(name, printf_string("%14lld", v), "", meaning);
     };
-    auto rv = [&](const char* name, double v) {
-        line(name, fortran_e(v, 14, 6), row(name).unit, row(name).meaning);
+    auto rv = [&](const char* name, double v) {  // a value from its rule says so
+        const bool by_rule = std::count(c.by_rule.begin(), c.by_rule.end(), name) > 0;
+        line(name, fortran_e(v, 14, 6), row(name).unit,
+             row(name).meaning + (by_rule ? ", default: " + rule_value_text(row(name)) : ""));
     };
     auto choice = [&](const char* name, long long v) { iv(name, v, choice_text(row(name), v)); };
     iv("NBLADE", c.nblade, row("NBLADE").meaning);

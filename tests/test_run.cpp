@@ -408,6 +408,41 @@ TEST(Run, OptionsThatChangeTheNumbersAreEchoed)
     }
 }
 
+// Expected: a value the deck left out and the table's rule made is marked in the INPUT echo
+// with that rule, in the deck reference's words: FREF, not given beside FBLADE, is their mean
+// (99 + 100 + 101 + 104)/4 = 101 Hz exactly (the sum and the quotient are exact in binary),
+// and FRING, not given, is FREF. The same case with FREF and FRING given marks neither.
+TEST(Run, ValuesFromTheirRuleAreMarkedInTheEcho)
+{
+    const std::string dir = scratch_dir("by_rule");
+    const std::string ring =
+        "IMECH = 1, EIRING = 8863.7, RRING = 0.5, RGYR = 0.02343162,\n"
+        "      RMASS = 0.13933304, KBLADE = 2000., IVEC = 0,\n";
+    for (bool given : {false, true}) {
+        write_text(dir + "/f.nml",
+                   "FBLADE\n&CASE NBLADE = 4, IAERO = 0, " + ring +
+                       "      FBLADE = 99., 100., 101., 104.," +
+                       (given ? " FREF = 101., FRING = 101." : "") + " /\n");
+        std::ostringstream out;
+        RunOptions opt;
+        opt.decks = {dir + "/f.nml"};
+        opt.out = &out;
+        opt.quiet = true;
+        const RunResult r = run_decks(opt);
+        ASSERT_EQ(r.status, exit_done) << r.messages;
+        const std::string fref =
+                              "  FREF       1.010000E+02 Hz       reference (datum) blade "
+                              "frequency w0/2pi",
+                          fring =
+                              "  FRING      1.010000E+02 Hz       frequency at which the "
+                              "ring is characterised";
+        const std::string mark_fref = given ? "\n" : ", default: mean of FBLADE\n",
+                          mark_fring = given ? "\n" : ", default: FREF\n";
+        EXPECT_NE(out.str().find(fref + mark_fref), std::string::npos) << out.str();
+        EXPECT_NE(out.str().find(fring + mark_fring), std::string::npos) << out.str();
+    }
+}
+
 // Expected: a --csv directory that an earlier run filled with more cases keeps those files
 // (nothing is deleted), and the run says which files are not its own, naming them; a run
 // into a fresh directory, or one that writes every file there, says nothing.
