@@ -134,12 +134,13 @@ Sub Reader::read_one_subscript(const VarSpec& spec, std::size_t d, const Pos& op
     long long v = 0;
     Pos p;
     auto check = [&](long long x, const Pos& at) {
-        if (d < spec.dims.size() && (x < first || x > last))
-            throw Error(at,
-                        "subscript " + std::to_string(x) + " of '" + spec.name +
-                            "' is outside its bounds " + std::to_string(first) + ":" +
-                            std::to_string(last) + "; allowed " + std::to_string(first) +
-                            " <= subscript <= " + std::to_string(last));
+        if (d >= spec.dims.size() || (x >= first && x <= last)) return;
+        if (spec_.outside_bounds) throw Error(at, spec_.outside_bounds(spec, d, x));
+        throw Error(at,
+                    "subscript " + std::to_string(x) + " of '" + spec.name +
+                        "' is outside its bounds " + std::to_string(first) + ":" +
+                        std::to_string(last) + "; allowed " + std::to_string(first) +
+                        " <= subscript <= " + std::to_string(last));
     };
     bool has_lo = read_subscript_int(&v, &p);
     if (has_lo) {

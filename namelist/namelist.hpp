@@ -7,6 +7,7 @@
 
 #include <complex>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -66,6 +67,12 @@ struct VarSpec {
 struct GroupSpec {
     std::string name;  // upper case, without & or $
     std::vector<VarSpec> vars;
+    // What is wrong with subscript x of var's dimension d (from 0) outside the
+    // declared bounds, for a caller whose allowed subscripts are not the
+    // declared ones; unset: "subscript x of 'A' is outside its bounds lo:hi;
+    // allowed lo <= subscript <= hi". Either way the error ends the group.
+    std::function<std::string(const VarSpec& var, std::size_t d, long long x)> outside_bounds =
+        nullptr;
 };
 
 // What one group instance assigned. Only variables named in the text appear.

@@ -153,10 +153,23 @@ Prescan prescan_group(const std::vector<std::string>& lines, std::size_t start,
 }
 
 // dims per index: blades (and ASUP's) asup_dim when the prescan knew NBLADE.
-nml::GroupSpec case_group(int asup_dim, int nblade_dim)
+// A subscript outside the declared dims is named as the builder names an index
+// outside NBLADE (check_indices), with NBLADE if the prescan knew it (else
+// -1), NSTRIP and NMODE not yet known: "GAMMA(0): index 0 is outside 1..4
+// (NBLADE = 4); allowed 1 <= k <= 4", not the reader's bounds of the declaration.
+nml::GroupSpec case_group(int asup_dim, int nblade_dim, long long nblade)
 {
     nml::GroupSpec spec;
     spec.name = "CASE";
+    const IndexCounts counts{nblade >= 2 && nblade <= max_blades ? static_cast<int>(nblade) : -1,
+                             -1, -1};
+    spec.outside_bounds = [counts](const nml::VarSpec& var, std::size_t d, long long x) {
+        const std::vector<std::string> names = index_names(*find_deck_variable(var.name));
+        std::string element = var.name + "(";
+        for (std::size_t i = 0; i < names.size(); ++i)
+            element += (i ? "," : "") + (i == d ? std::to_string(x) : names[i]);
+        return element + "): " + index_outside_text(names.at(d), x, counts);
+    };
     for (const DeckVariable& v : deck_variables()) {
         nml::VarSpec vs;
         vs.name = v.name;
@@ -197,7 +210,7 @@ Case namelist_case(const std::vector<std::string>& lines, std::size_t start,
                              " with NAMELIST ASUP, or the card form's ASUP cards");
     const int blades = ps.nblade >= 2 && ps.nblade <= max_blades ? static_cast<int>(ps.nblade)
                                                                  : max_blades;
-    const nml::GroupSpec spec = case_group(dim, blades);
+    const nml::GroupSpec spec = case_group(dim, blades, ps.nblade);
     CaseInput in;
     std::size_t after = 0;
     nml::Group group;

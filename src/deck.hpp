@@ -210,6 +210,10 @@ struct IndexCounts {
 };
 int index_lo(const std::string& index);
 int index_hi(const std::string& index, const IndexCounts& n);
+// Index `at` outside its range, plainly: "index 0 is outside 1..4 (NBLADE = 4);
+// allowed 1 <= k <= 4". A count not known yet (-1: NBLADE before the NAMELIST
+// group is read, NSTRIP, NMODE) is named instead ("allowed 1 <= j <= NSTRIP").
+std::string index_outside_text(const std::string& index, long long at, const IndexCounts& n);
 // The first index's range with NSTRIP, NMODE at their largest.
 int index_first(const DeckVariable& v);
 int index_last(const DeckVariable& v, int nblade);

@@ -45,15 +45,6 @@ bool Builder::check_nblade()
     return false;
 }
 
-// The "(NBLADE = 12)" that follows an index's range in a message.
-std::string count_note(const std::string& index, const IndexCounts& n)
-{
-    auto at = [](int line) { return line > 0 ? ", line " + std::to_string(line) : std::string(); };
-    if (index == "j") return " (NSTRIP = " + std::to_string(n.nstrip) + at(n.nstrip_line) + ")";
-    if (index == "m") return " (NMODE = " + std::to_string(n.nmode) + at(n.nmode_line) + ")";
-    return " (NBLADE = " + std::to_string(n.nblade) + ")";
-}
-
 void Builder::check_indices()
 {
     for (const GivenValue& g : in_.given) {
@@ -70,11 +61,7 @@ void Builder::check_indices()
             const int at = d == 0 ? g.k : g.l, first = index_lo(names[d]);
             const int last = index_hi(names[d], counts_);
             if (at >= first && at <= last) continue;
-            const std::string lo = std::to_string(first), hi = std::to_string(last);
-            bad_.add(g.value.pos,
-                     s + ": index " + std::to_string(at) + " is outside " + lo + ".." + hi +
-                         count_note(names[d], counts_) + "; allowed " + lo + " <= " + names[d] +
-                         " <= " + hi);
+            bad_.add(g.value.pos, s + ": " + index_outside_text(names[d], at, counts_));
             ok = false;
         }
         if (!ok) {

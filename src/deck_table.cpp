@@ -345,6 +345,23 @@ int index_hi(const std::string& index, const IndexCounts& n)
     return n.nblade;
 }
 
+std::string index_outside_text(const std::string& index, long long at, const IndexCounts& n)
+{
+    const bool strip = index == "j", mode = index == "m";
+    const int count = strip ? n.nstrip : mode ? n.nmode : n.nblade;
+    const int line = strip ? n.nstrip_line : mode ? n.nmode_line : 0;
+    const std::string count_name = strip ? "NSTRIP" : mode ? "NMODE" : "NBLADE";
+    const std::string lo = std::to_string(index_lo(index));
+    std::string hi = std::to_string(index_hi(index, n)), note;
+    if (count < 0)
+        hi = index == "nd" ? count_name + "/2" : count_name;
+    else
+        note = " (" + count_name + " = " + std::to_string(count) +
+            (line > 0 ? ", line " + std::to_string(line) : "") + ")";
+    return "index " + std::to_string(at) + " is outside " + lo + ".." + hi + note + "; allowed " +
+        lo + " <= " + index + " <= " + hi;
+}
+
 int index_first(const DeckVariable& v) { return index_lo(index_names(v).at(0)); }
 
 int index_last(const DeckVariable& v, int nblade)

@@ -108,8 +108,11 @@ TEST(TunedFrequencySupport, DeckRefusesMissingOrBadFrequencies)
     EXPECT_NE(zero.find("FND(0) = 0 is out of range"), std::string::npos) << zero;
     const std::string index = deck_errors(head + " FND(0:3) = 4*100., FND(4) = 1. /\n");
     EXPECT_NE(index.find("FND(4) = 1: index 4 is outside 0..3"), std::string::npos) << index;
-    const std::string bounds = deck_errors(head + " FND(-1) = 1. /\n");
-    EXPECT_NE(bounds.find("outside its bounds 0:1000"), std::string::npos) << bounds;
+    const std::string bounds =
+        deck_errors(head + " FND(-1) = 1. /\n");  // the reader's, in its words
+    EXPECT_NE(bounds.find("FND(-1): index -1 is outside 0..3 (NBLADE = 6); allowed 0 <= nd <= 3"),
+              std::string::npos)
+        << bounds;
     const std::string beyond =
         deck_errors("T\n&CASE NBLADE = 6, FREF = 100., IAERO = 0, IMECH = 4, FND = 5*100. /\n");
     EXPECT_NE(beyond.find("FND(4) = 100: index 4 is outside 0..3"), std::string::npos) << beyond;

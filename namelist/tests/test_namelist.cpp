@@ -327,6 +327,31 @@ TEST(NamelistArrays, TwoDimensionalElementFillAsGfortran)
     EXPECT_FALSE(assigned(g, "ASUP", 6));
 }
 
+// Expected: a caller that words its own bounds (GroupSpec::outside_bounds) is given the
+// variable, the dimension (from 0) and the subscript, at the subscript's column, for a
+// subscript below or above the declared bounds, a section's bound included; the error still
+// ends the group, as gfortran's "Index out of range" does.
+TEST(NamelistArrays, CallerWordsSubscriptsOutsideTheBounds)
+{
+    nml::GroupSpec s = spec();
+    s.outside_bounds = [](const nml::VarSpec& var, std::size_t d, long long x) {
+        return var.name + " dimension " + std::to_string(d) + " subscript " + std::to_string(x);
+    };
+    auto error = [&](const std::string& text) {
+        try {
+            nml::read_group(nml::split_lines(text), 0, s, "t.nml", nullptr);
+        } catch (const nml::Error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_EQ(error("&CASE GAMMA(0)=1 /"), "t.nml:1:13: error: GAMMA dimension 0 subscript 0");
+    EXPECT_EQ(error("&CASE ASUP(2,-1)=1 /"), "t.nml:1:14: error: ASUP dimension 1 subscript -1");
+    EXPECT_EQ(error("&CASE GAMMA(9:11)=2*1 /"),
+              "t.nml:1:15: error: GAMMA dimension 0 subscript 11");
+    EXPECT_EQ(error("&CASE GAMMA(10)=1 /"), "");  // inside the bounds: no call
+}
+
 // Expected: gfortran "Index 1 out of range", "Bad number of index fields",
 // "Qualifier for a scalar", "Bad range", "Null index field".
 TEST(NamelistArrays, SubscriptErrors)
