@@ -271,10 +271,8 @@ void CardReader::read_asup_cards()
                 ")";
             if (l + j > n_)
                 throw nml::Error(f.pos,
-                                 name + " = " + real_text(f.r) + ": index " +
-                                     std::to_string(l + j) + " is outside 1.." +
-                                     std::to_string(n_) + nb +
-                                     "; allowed 1 <= l <= " + std::to_string(n_));
+                                 name + " = " + real_text(f.r) + ": " +
+                                     index_outside_text("l", l + j, {n_, 0, 0}));
             if (entry_line.count({k, l + j}))
                 throw nml::Error(f.pos,
                                  name + " = " + real_text(f.r) + " repeats the entry of line " +
