@@ -87,7 +87,8 @@ void check_input(const FlutterInput& in)
         throw std::invalid_argument("flutter_eigen: vectors is not 0, 1 or 2");
 }
 
-// The share of each of the nmode families of y in sum |y|^2.
+}  // namespace
+
 std::vector<double> family_shares(const std::vector<cplx>& y, int nmode)
 {
     const std::size_t n = y.size() / static_cast<std::size_t>(nmode);
@@ -100,8 +101,6 @@ std::vector<double> family_shares(const std::vector<cplx>& y, int nmode)
     for (double& v : share) v /= total;
     return share;
 }
-
-}  // namespace
 
 double phase_degrees(cplx y)
 {

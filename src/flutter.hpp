@@ -118,6 +118,10 @@ std::vector<double> harmonic_strengths(const std::vector<cplx>& y);
 // sqrt(sum_i |u_{i,r}|^2), the harmonics of each family combined; largest 1.
 std::vector<double> harmonic_strengths(const std::vector<cplx>& y, int nmode);
 
+// The share of each of the nmode families of y (mode-major) in sum |y|^2
+// (FlutterMode::share).
+std::vector<double> family_shares(const std::vector<cplx>& y, int nmode);
+
 // nu, p, frequency, log decrement and stability of one eigenvalue given p
 // (docs/theory.md §6.3: f = FREF Re sqrt(1+p), delta = 2 pi Im sqrt(1+p)/Re sqrt(1+p)).
 // Throws NumericalFailure when they are not finite (p = -1, Re sqrt(1+p) = 0).

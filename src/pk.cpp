@@ -112,9 +112,8 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y
 // Rayleigh-quotient iteration from the last shape instead of a full
 // eigensolve; false (the eigensolve decides) when it does not reach its
 // residual or its vector's overlap |y_old^H y| is below pk_follow_overlap.
-// m as eigen_of's (the shape's largest component 1, its harmonics and nodal
-// diameter) but for the family shares: a consistent mode is taken from the
-// eigensolve (follow_stage).
+// m as eigen_of's: the shape's largest component 1, its harmonics, nodal
+// diameter and family shares.
 bool followed_by_rayleigh(const FlutterInput& in, const std::vector<cplx>& z,
                           const std::vector<cplx>& shape, FlutterMode& m)
 {
@@ -135,6 +134,7 @@ bool followed_by_rayleigh(const FlutterInput& in, const std::vector<cplx>& z,
     m.harmonics = harmonic_strengths(m.shape, in.nmode);
     const auto top = std::max_element(m.harmonics.begin(), m.harmonics.end());
     m.nd = signed_nodal_diameter(static_cast<int>(top - m.harmonics.begin()) + 1, in.nblade);
+    m.share = family_shares(m.shape, in.nmode);
     return true;
 }
 
@@ -190,7 +190,7 @@ namespace {
 // returns the mode with pk_iterations the passes, rf.slope then the slope of
 // f through its last two evaluations (0 with one). The passes that match by
 // shape take the mode by Rayleigh-quotient iteration (followed_by_rayleigh),
-// and the last, without guide, the eigensolve's mode of its vector. With
+// the consistent one too (its residual pk_follow_residual |Z|_F). With
 // guide, the phases having a series take its coefficients at lam (no
 // coefficient computed).
 FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
@@ -233,9 +233,6 @@ FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
             rf.slope = rf.evaluated && lam != rf.lam_prev
                 ? (next - lam - rf.f_prev) / (lam - rf.lam_prev)
                 : 0.0;
-            // The consistent mode (not the start of another search) is the
-            // eigensolve's, the one of the iteration's vector.
-            if (quick && !guide) m = matched_mode(eigen_of(in, z), start, m.shape, false, 1.0);
             m.pk_iterations = it;
             m.rfreq_mode = strips ? lam * c.rfreq : lam;  // IBLADE = 3: the reference strip's
             return m;

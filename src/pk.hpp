@@ -22,7 +22,7 @@ constexpr double pk_phase_floor = 1e-10;
 // by Rayleigh-quotient iteration from its last shape (rayleigh_eigenvalue, as
 // the screen, stopped at a residual of pk_follow_residual |Z|_F) when that
 // vector's overlap with the shape is at least pk_follow_overlap; else by a
-// full eigensolve (the consistent mode is the eigensolve's, at its lam).
+// full eigensolve (the consistent mode is the last pass's, by either).
 constexpr double pk_follow_overlap = 0.9;
 constexpr double pk_follow_residual = 1e-12;
 
