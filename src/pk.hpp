@@ -35,7 +35,7 @@ constexpr double pk_follow_residual = 1e-12;
 constexpr double pk_screen_settle = 1e-3;
 constexpr int pk_screen_passes = 10;
 constexpr double pk_screen_width = 3e-3;
-constexpr double pk_screen_residual = 1e-8;
+constexpr double pk_screen_residual = 1e-5;
 constexpr int pk_screen_steps = 8;
 // The screen's coefficients (IBLADE 1, 2; screen_modes): the Smith
 // coefficients of a phase present in more than pk_screen_exact_modes modes
