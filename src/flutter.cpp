@@ -305,7 +305,7 @@ void complex_eigen(int n, const std::vector<cplx>& a_rowmajor, bool want_vectors
 //        no finite p, frequency or log decrement (1 + nu = 0, Re sqrt(1+p) = 0).
 FlutterResult flutter_eigen(const FlutterInput& in) { return eigen_of(in, assemble_z(in)); }
 
-std::vector<cplx> assemble_z_pk(const FlutterInput& in, double lam0)
+void pk_pencil(const FlutterInput& in, double lam0, std::vector<cplx>& l, std::vector<cplx>& r)
 {
     check_input(in);
     const std::size_t nn = static_cast<std::size_t>(in.nblade) * in.nmode;
@@ -315,26 +315,40 @@ std::vector<cplx> assemble_z_pk(const FlutterInput& in, double lam0)
     still.qaero.clear();
     const std::vector<cplx> m = inertia_and_loads(still);  // Mbar
     const double scale = (in.reduced_frequency * in.reduced_frequency) / (lam0 * lam0);
-    // L = I - abar (mu/lam0^2) Abar, R = abar Mbar; Z = L^-1 R (column-major for LAPACK).
-    std::vector<cplx> l(nn * nn, cplx(0.0, 0.0)), r(nn * nn, cplx(0.0, 0.0));
+    l.assign(nn * nn, cplx(0.0, 0.0));
+    r.assign(nn * nn, cplx(0.0, 0.0));
     for (std::size_t i = 0; i < nn; ++i)
         for (std::size_t k = 0; k < nn; ++k) {
             const cplx a = in.abar[i * nn + k];
             if (a == cplx(0.0, 0.0)) continue;
             for (std::size_t j = 0; j < nn; ++j) {
-                l[i + j * nn] -= a * (scale * (b[k * nn + j] - m[k * nn + j]));
-                r[i + j * nn] += a * m[k * nn + j];
+                l[i * nn + j] -= a * (scale * (b[k * nn + j] - m[k * nn + j]));
+                r[i * nn + j] += a * m[k * nn + j];
             }
         }
-    for (std::size_t i = 0; i < nn; ++i) l[i + i * nn] += 1.0;
+    for (std::size_t i = 0; i < nn; ++i) l[i * nn + i] += 1.0;
+}
+
+std::vector<cplx> assemble_z_pk(const FlutterInput& in, double lam0)
+{
+    std::vector<cplx> l, r;
+    pk_pencil(in, lam0, l, r);
+    const std::size_t nn = static_cast<std::size_t>(in.nblade) * in.nmode;
+    // Z = L^-1 R, column-major for LAPACK.
+    std::vector<cplx> lc(nn * nn), rc(nn * nn);
+    for (std::size_t i = 0; i < nn; ++i)
+        for (std::size_t j = 0; j < nn; ++j) {
+            lc[i + j * nn] = l[i * nn + j];
+            rc[i + j * nn] = r[i * nn + j];
+        }
     const int n = static_cast<int>(nn);
-    LuFactors lu(n, std::move(l));
+    LuFactors lu(n, std::move(lc));
     const std::string context = "p-k matrix I - abar (mu/lam0^2) Abar";
     lu.factor(context);
-    lu.solve(r.data(), n, context);
+    lu.solve(rc.data(), n, context);
     std::vector<cplx> z(nn * nn);
     for (std::size_t i = 0; i < nn; ++i)
-        for (std::size_t j = 0; j < nn; ++j) z[i * nn + j] = r[i + j * nn];
+        for (std::size_t j = 0; j < nn; ++j) z[i * nn + j] = rc[i + j * nn];
     for (const cplx& v : z)
         if (!std::isfinite(v.real()) || !std::isfinite(v.imag()))
             throw NumericalFailure("p-k matrix: a non-finite entry");

@@ -99,6 +99,10 @@ std::vector<cplx> assemble_z(const FlutterInput& in);
 // NumericalFailure on a singular system or a non-finite entry.
 std::vector<cplx> assemble_z_pk(const FlutterInput& in, double lam0);
 
+// The pair behind that Z, L = I - abar (mu/lam0^2) Abar and R = abar Mbar
+// (N*N row-major each), Z = L^-1 R: Z y = rho y is R y = rho L y.
+void pk_pencil(const FlutterInput& in, double lam0, std::vector<cplx>& l, std::vector<cplx>& r);
+
 // The outputs of flutter_eigen for a given Z (eigenvalues, shapes, harmonics,
 // shares, sorted) and the sort it uses.
 FlutterResult eigen_of(const FlutterInput& in, std::vector<cplx> z);

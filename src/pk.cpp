@@ -60,23 +60,24 @@ bool can_reuse(const Case& c, const FlutterMode& m, const std::vector<PhaseResul
         m.harmonics.size() == reuse->size();
 }
 
-// In:  Z (n x n row-major) and a start: the vector y of a mode of a nearby
+// In:  R (n x n row-major), with l the L of a pair (R y = rho L y; null:
+//      L = I, R is Z), and a start: the vector y of a mode of a nearby
 //      matrix.
-// Out: the eigenvalue of Z that Rayleigh-quotient iteration reaches from y
-//      (y its vector, unit 2-norm):
-//      w = (Z - rho I)^-1 y, y = w/|w|, rho = y^H Z y, until |Z y - rho y| <=
-//      residual |Z|_F |y| (at most pk_screen_steps solves; then the last rho,
-//      a ranking estimate; converged then false). A singular Z - rho I makes
+// Out: the eigenvalue that Rayleigh-quotient iteration reaches from y (y its
+//      vector, unit 2-norm): w = (R - rho L)^-1 L y, y = w/|w|, rho = (L
+//      y)^H R y / |L y|^2 (y^H R y with L = I), until |R y - rho L y| <=
+//      residual |R|_F |y| (at most pk_screen_steps solves; then the last rho,
+//      a ranking estimate; converged then false). A singular R - rho L makes
 //      rho exact.
 cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y, double residual,
-                         bool* converged = nullptr)
+                         bool* converged = nullptr, const std::vector<cplx>* l = nullptr)
 {
     if (converged) *converged = true;
     const std::size_t nn = static_cast<std::size_t>(n);
     double zf = 0.0;
     for (const cplx& v : z) zf += std::norm(v);
     zf = std::sqrt(zf);
-    std::vector<cplx> zy(nn);
+    std::vector<cplx> zy(nn), ly(nn);
     LuFactors lu(n, std::vector<cplx>(nn * nn));
     for (int step = 0;; ++step) {
         double yy = 0.0;
@@ -86,25 +87,35 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y
             throw NumericalFailure("IPK = 1 screen: a mode's vector is zero or not finite");
         for (cplx& v : y) v /= ny;
         cplx q(0.0, 0.0);
+        double lyy = 0.0;
         for (std::size_t i = 0; i < nn; ++i) {
             zy[i] = 0.0;
             for (std::size_t k = 0; k < nn; ++k) zy[i] += z[i * nn + k] * y[k];
-            q += std::conj(y[i]) * zy[i];
+            if (l) {
+                ly[i] = 0.0;
+                for (std::size_t k = 0; k < nn; ++k) ly[i] += (*l)[i * nn + k] * y[k];
+            } else {
+                ly[i] = y[i];
+            }
+            q += std::conj(ly[i]) * zy[i];
+            lyy += std::norm(ly[i]);
         }
-        const cplx rho = q;
+        const cplx rho = l ? q / lyy : q;
         double res = 0.0;
-        for (std::size_t i = 0; i < nn; ++i) res += std::norm(zy[i] - rho * y[i]);
+        for (std::size_t i = 0; i < nn; ++i) res += std::norm(zy[i] - rho * ly[i]);
         if (std::sqrt(res) <= residual * zf) return rho;
         if (step == pk_screen_steps) {
             if (converged) *converged = false;
             return rho;
         }
-        for (std::size_t i = 0; i < nn; ++i)  // column-major Z - rho I
+        for (std::size_t i = 0; i < nn; ++i)  // column-major R - rho L
             for (std::size_t k = 0; k < nn; ++k)
-                lu.a[i + k * nn] = z[i * nn + k] - (i == k ? rho : cplx(0.0, 0.0));
-        if (lu.factor("IPK = 1 screen Z - rho I", Singular::report) > 0)
-            return rho;  // Z - rho I singular: rho is an eigenvalue
-        lu.solve(y.data(), 1, "IPK = 1 screen Z - rho I");
+                lu.a[i + k * nn] = z[i * nn + k] -
+                    rho * (l ? (*l)[i * nn + k] : (i == k ? cplx(1.0, 0.0) : cplx(0.0, 0.0)));
+        if (lu.factor("IPK = 1 screen R - rho L", Singular::report) > 0)
+            return rho;  // R - rho L singular: rho is an eigenvalue
+        y = ly;
+        lu.solve(y.data(), 1, "IPK = 1 screen R - rho L");
     }
 }
 
@@ -416,12 +427,13 @@ void screen_pass(const Case& c, const std::vector<double>& support,
                                              : reuse ? &phases
                                                      : nullptr,
                                          fresh);
-        const std::vector<cplx> z = assemble_z_pk(in, lam0);
+        std::vector<cplx> l, rm;  // the pair behind Z; Z itself is not formed
+        pk_pencil(in, lam0, l, rm);
         ++passes;
         for (std::size_t k = g; k < e; ++k) {
             ScreenTrack& m = t[order[k]];
-            const cplx rho =
-                rayleigh_eigenvalue(static_cast<int>(m.y.size()), z, m.y, pk_screen_residual);
+            const cplx rho = rayleigh_eigenvalue(static_cast<int>(m.y.size()), rm, m.y,
+                                                 pk_screen_residual, nullptr, &l);
             const cplx pg = 1.0 / rho - 1.0;  // Z y = y / Omega^2, 1 + p = Omega^2
             const double d = m.lam - at, span = at - m.root.lam_prev;
             m.p = d == 0.0 || span == 0.0 ? pg : pg + d * (pg - m.p) / span;
