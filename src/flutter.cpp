@@ -333,7 +333,13 @@ std::vector<cplx> assemble_z_pk(const FlutterInput& in, double lam0)
 {
     std::vector<cplx> l, r;
     pk_pencil(in, lam0, l, r);
-    const std::size_t nn = static_cast<std::size_t>(in.nblade) * in.nmode;
+    return pencil_z(l, r);
+}
+
+std::vector<cplx> pencil_z(const std::vector<cplx>& l, const std::vector<cplx>& r)
+{
+    const std::size_t nn =
+        static_cast<std::size_t>(std::llround(std::sqrt(static_cast<double>(l.size()))));
     // Z = L^-1 R, column-major for LAPACK.
     std::vector<cplx> lc(nn * nn), rc(nn * nn);
     for (std::size_t i = 0; i < nn; ++i)

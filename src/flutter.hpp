@@ -102,6 +102,8 @@ std::vector<cplx> assemble_z_pk(const FlutterInput& in, double lam0);
 // The pair behind that Z, L = I - abar (mu/lam0^2) Abar and R = abar Mbar
 // (N*N row-major each), Z = L^-1 R: Z y = rho y is R y = rho L y.
 void pk_pencil(const FlutterInput& in, double lam0, std::vector<cplx>& l, std::vector<cplx>& r);
+// Z = L^-1 R of such a pair (what assemble_z_pk returns).
+std::vector<cplx> pencil_z(const std::vector<cplx>& l, const std::vector<cplx>& r);
 
 // The outputs of flutter_eigen for a given Z (eigenvalues, shapes, harmonics,
 // shares, sorted) and the sort it uses.

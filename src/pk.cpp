@@ -125,13 +125,14 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y
 // residual or its vector's overlap |y_old^H y| is below pk_follow_overlap.
 // m as eigen_of's: the shape's largest component 1, its harmonics, nodal
 // diameter and family shares.
-bool followed_by_rayleigh(const FlutterInput& in, const std::vector<cplx>& z,
-                          const std::vector<cplx>& shape, FlutterMode& m)
+bool followed_by_rayleigh(const FlutterInput& in, const std::vector<cplx>& l,
+                          const std::vector<cplx>& r, const std::vector<cplx>& shape,
+                          FlutterMode& m)
 {
     std::vector<cplx> y = shape;
     bool converged = false;
-    const cplx rho =
-        rayleigh_eigenvalue(static_cast<int>(y.size()), z, y, pk_follow_residual, &converged);
+    const cplx rho = rayleigh_eigenvalue(static_cast<int>(y.size()), r, y, pk_follow_residual,
+                                         &converged, &l);
     if (!converged || shape_overlap(shape, y) < pk_follow_overlap) return false;
     m = flutter_mode_from_p(1.0 / rho - 1.0, in.fref_hz);  // Z y = y / Omega^2
     m.nu = rho - 1.0;
@@ -228,11 +229,12 @@ FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
                                              : skip ? reuse
                                                     : nullptr,
                                          fresh);
-        const std::vector<cplx> z = assemble_z_pk(in, lam0);
+        std::vector<cplx> l, rm;  // the pair behind Z; Z only for a full eigensolve
+        pk_pencil(in, lam0, l, rm);
         const bool first = it == 1 && by_frequency;
         FlutterMode m;
-        const bool quick = !first && followed_by_rayleigh(in, z, shape, m);
-        if (!quick) m = matched_mode(eigen_of(in, z), start, shape, first, lam / lam0);
+        const bool quick = !first && followed_by_rayleigh(in, l, rm, shape, m);
+        if (!quick) m = matched_mode(eigen_of(in, pencil_z(l, rm)), start, shape, first, lam / lam0);
         const double next = lam0 * std::sqrt(1.0 + m.p).real();
         if (!std::isfinite(next) || !(next > 0.0))
             throw NumericalFailure("IPK = 1: a mode's frequency is not positive");
