@@ -60,24 +60,23 @@ bool can_reuse(const Case& c, const FlutterMode& m, const std::vector<PhaseResul
         m.harmonics.size() == reuse->size();
 }
 
-// In:  R (n x n row-major), with l the L of a pair (R y = rho L y; null:
-//      L = I, R is Z), and a start: the vector y of a mode of a nearby
-//      matrix.
+// In:  the pair R, L (n x n row-major; R y = rho L y is Z y = rho y, Z =
+//      L^-1 R: pk_pencil) and a start: the vector y of a mode of a nearby
+//      pair.
 // Out: the eigenvalue that Rayleigh-quotient iteration reaches from y (y its
 //      vector, unit 2-norm): w = (R - rho L)^-1 L y, y = w/|w|, rho = (L
-//      y)^H R y / |L y|^2 (y^H R y with L = I), until |R y - rho L y| <=
-//      residual |R|_F |y| (at most pk_screen_steps solves; then the last rho,
-//      a ranking estimate; converged then false). A singular R - rho L makes
-//      rho exact.
-cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y, double residual,
-                         bool* converged = nullptr, const std::vector<cplx>* l = nullptr)
+//      y)^H R y / |L y|^2, until |R y - rho L y| <= residual |R|_F |y| (at
+//      most pk_screen_steps solves; then the last rho, a ranking estimate;
+//      converged then false). A singular R - rho L makes rho exact.
+cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& r, const std::vector<cplx>& l,
+                         std::vector<cplx>& y, double residual, bool* converged = nullptr)
 {
     if (converged) *converged = true;
     const std::size_t nn = static_cast<std::size_t>(n);
-    double zf = 0.0;
-    for (const cplx& v : z) zf += std::norm(v);
-    zf = std::sqrt(zf);
-    std::vector<cplx> zy(nn), ly(nn);
+    double rf = 0.0;
+    for (const cplx& v : r) rf += std::norm(v);
+    rf = std::sqrt(rf);
+    std::vector<cplx> ry(nn), ly(nn);
     LuFactors lu(n, std::vector<cplx>(nn * nn));
     for (int step = 0;; ++step) {
         double yy = 0.0;
@@ -89,29 +88,26 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y
         cplx q(0.0, 0.0);
         double lyy = 0.0;
         for (std::size_t i = 0; i < nn; ++i) {
-            zy[i] = 0.0;
-            for (std::size_t k = 0; k < nn; ++k) zy[i] += z[i * nn + k] * y[k];
-            if (l) {
-                ly[i] = 0.0;
-                for (std::size_t k = 0; k < nn; ++k) ly[i] += (*l)[i * nn + k] * y[k];
-            } else {
-                ly[i] = y[i];
+            ry[i] = 0.0;
+            ly[i] = 0.0;
+            for (std::size_t k = 0; k < nn; ++k) {
+                ry[i] += r[i * nn + k] * y[k];
+                ly[i] += l[i * nn + k] * y[k];
             }
-            q += std::conj(ly[i]) * zy[i];
+            q += std::conj(ly[i]) * ry[i];
             lyy += std::norm(ly[i]);
         }
-        const cplx rho = l ? q / lyy : q;
+        const cplx rho = q / lyy;
         double res = 0.0;
-        for (std::size_t i = 0; i < nn; ++i) res += std::norm(zy[i] - rho * ly[i]);
-        if (std::sqrt(res) <= residual * zf) return rho;
+        for (std::size_t i = 0; i < nn; ++i) res += std::norm(ry[i] - rho * ly[i]);
+        if (std::sqrt(res) <= residual * rf) return rho;
         if (step == pk_screen_steps) {
             if (converged) *converged = false;
             return rho;
         }
         for (std::size_t i = 0; i < nn; ++i)  // column-major R - rho L
             for (std::size_t k = 0; k < nn; ++k)
-                lu.a[i + k * nn] = z[i * nn + k] -
-                    rho * (l ? (*l)[i * nn + k] : (i == k ? cplx(1.0, 0.0) : cplx(0.0, 0.0)));
+                lu.a[i + k * nn] = r[i * nn + k] - rho * l[i * nn + k];
         if (lu.factor("IPK = 1 screen R - rho L", Singular::report) > 0)
             return rho;  // R - rho L singular: rho is an eigenvalue
         y = ly;
@@ -131,8 +127,8 @@ bool followed_by_rayleigh(const FlutterInput& in, const std::vector<cplx>& l,
 {
     std::vector<cplx> y = shape;
     bool converged = false;
-    const cplx rho = rayleigh_eigenvalue(static_cast<int>(y.size()), r, y, pk_follow_residual,
-                                         &converged, &l);
+    const cplx rho =
+        rayleigh_eigenvalue(static_cast<int>(y.size()), r, l, y, pk_follow_residual, &converged);
     if (!converged || shape_overlap(shape, y) < pk_follow_overlap) return false;
     m = flutter_mode_from_p(1.0 / rho - 1.0, in.fref_hz);  // Z y = y / Omega^2
     m.nu = rho - 1.0;
@@ -202,7 +198,7 @@ namespace {
 // returns the mode with pk_iterations the passes, rf.slope then the slope of
 // f through its last two evaluations (0 with one). The passes that match by
 // shape take the mode by Rayleigh-quotient iteration (followed_by_rayleigh),
-// the consistent one too (its residual pk_follow_residual |Z|_F). With
+// the consistent one too (its residual pk_follow_residual |R|_F). With
 // guide, the phases having a series take its coefficients at lam (no
 // coefficient computed).
 FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
@@ -234,7 +230,8 @@ FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
         const bool first = it == 1 && by_frequency;
         FlutterMode m;
         const bool quick = !first && followed_by_rayleigh(in, l, rm, shape, m);
-        if (!quick) m = matched_mode(eigen_of(in, pencil_z(l, rm)), start, shape, first, lam / lam0);
+        if (!quick)
+            m = matched_mode(eigen_of(in, pencil_z(l, rm)), start, shape, first, lam / lam0);
         const double next = lam0 * std::sqrt(1.0 + m.p).real();
         if (!std::isfinite(next) || !(next > 0.0))
             throw NumericalFailure("IPK = 1: a mode's frequency is not positive");
@@ -434,8 +431,8 @@ void screen_pass(const Case& c, const std::vector<double>& support,
         ++passes;
         for (std::size_t k = g; k < e; ++k) {
             ScreenTrack& m = t[order[k]];
-            const cplx rho = rayleigh_eigenvalue(static_cast<int>(m.y.size()), rm, m.y,
-                                                 pk_screen_residual, nullptr, &l);
+            const cplx rho =
+                rayleigh_eigenvalue(static_cast<int>(m.y.size()), rm, l, m.y, pk_screen_residual);
             const cplx pg = 1.0 / rho - 1.0;  // Z y = y / Omega^2, 1 + p = Omega^2
             const double d = m.lam - at, span = at - m.root.lam_prev;
             m.p = d == 0.0 || span == 0.0 ? pg : pg + d * (pg - m.p) / span;

@@ -19,8 +19,8 @@ constexpr int pk_max_iterations = 100;
 // keeps the report form's coefficients (consistent_mode).
 constexpr double pk_phase_floor = 1e-10;
 // The passes of consistent_mode that match by shape take the followed mode
-// by Rayleigh-quotient iteration from its last shape (rayleigh_eigenvalue, as
-// the screen, stopped at a residual of pk_follow_residual |Z|_F) when that
+// by Rayleigh-quotient iteration from its last shape (rayleigh_eigenvalue on
+// the pair, as the screen, stopped at pk_follow_residual |R|_F) when that
 // vector's overlap with the shape is at least pk_follow_overlap; else by a
 // full eigensolve (the consistent mode is the last pass's, by either).
 constexpr double pk_follow_overlap = 0.9;
@@ -30,8 +30,9 @@ constexpr double pk_follow_residual = 1e-12;
 // closed once a pass moves its lam by at most pk_screen_settle (relative), at
 // most pk_screen_passes passes; modes whose lam lie within pk_screen_width
 // (relative) of each other share one matrix; each mode's eigenvalue by
-// Rayleigh-quotient iteration, stopped at a residual |Z y - rho y| of
-// pk_screen_residual |Z|_F or after pk_screen_steps solves.
+// Rayleigh-quotient iteration on the pair behind Z (R y = rho L y,
+// pk_pencil), stopped at a residual |R y - rho L y| of pk_screen_residual
+// |R|_F or after pk_screen_steps solves.
 constexpr double pk_screen_settle = 1e-3;
 constexpr int pk_screen_passes = 10;
 constexpr double pk_screen_width = 3e-3;

@@ -95,6 +95,44 @@ TEST(PkMethod, ConsistentModeIsAFixedPoint)
     EXPECT_LT(best, 1e-9);
 }
 
+// Expected: the consistent mode is the full eigensolve's mode at its own lam
+// (zgeev on Z rebuilt at that lam with the case's support): the follow takes p, the
+// shape's harmonics, the nodal diameter and the bending and torsion shares
+// from its Rayleigh-quotient iteration, stopped at a residual of
+// pk_follow_residual |Z|_F (1e-12), so p is zgeev's to about that residual
+// times the eigenvalue's condition and the shares, quadratic in the vector,
+// to about the residual over the gap to the next eigenvalue (printed): 1e-9
+// leaves room for conditions and 1/gap up to 1e3.
+TEST(PkMethod, ConsistentModeIsTheEigensolvesMode)
+{
+    const Case c = pk_case(1.1, 2.0, 1);
+    const CaseResult r = analyse_case(c);
+    const FlutterMode& m = r.eigen.modes.front();
+    ASSERT_GT(m.pk_iterations, 0);
+    Case s = c;
+    s.rfreq = m.rfreq_mode;
+    const FlutterInput in = flutter_input(s, case_phases(s), r.support, 1.0);
+    const FlutterResult e = eigen_of(in, assemble_z_pk(in, c.rfreq));
+    std::size_t best = 0;
+    for (std::size_t j = 1; j < e.modes.size(); ++j)
+        if (std::abs(e.modes[j].p - m.p) < std::abs(e.modes[best].p - m.p)) best = j;
+    const FlutterMode& x = e.modes[best];
+    ASSERT_EQ(m.share.size(), 2u);
+    ASSERT_EQ(x.share.size(), 2u);
+    double gap = 1e300;
+    for (std::size_t j = 0; j < e.modes.size(); ++j)
+        if (j != best) gap = std::min(gap, std::abs(e.modes[j].nu - x.nu));
+    std::printf("  gap to the next eigenvalue of Z %.3g; |dp| %.1e, |d share| %.1e\n", gap,
+                std::abs(m.p - x.p), std::fabs(m.share[0] - x.share[0]));
+    EXPECT_NEAR(m.p.real(), x.p.real(), 1e-9);
+    EXPECT_NEAR(m.p.imag(), x.p.imag(), 1e-9);
+    EXPECT_EQ(m.nd, x.nd);
+    for (std::size_t k = 0; k < 2; ++k) EXPECT_NEAR(m.share[k], x.share[k], 1e-9) << k;
+    ASSERT_EQ(m.harmonics.size(), x.harmonics.size());
+    for (std::size_t k = 0; k < x.harmonics.size(); ++k)
+        EXPECT_NEAR(m.harmonics[k], x.harmonics[k], 1e-9) << k;
+}
+
 // Expected: NPK = 1 makes the screen's least stable mode consistent; NPK = 0
 // makes every mode consistent, that one among them: the consistent
 // mode of NPK = 1 is one of NPK = 0's (1e-12 relative: the same iteration
