@@ -122,8 +122,9 @@ TEST(PkMethod, ConsistentModeIsTheEigensolvesMode)
     double gap = 1e300;
     for (std::size_t j = 0; j < e.modes.size(); ++j)
         if (j != best) gap = std::min(gap, std::abs(e.modes[j].nu - x.nu));
-    std::printf("  gap to the next eigenvalue of Z %.3g; |dp| %.1e, |d share| %.1e\n", gap,
-                std::abs(m.p - x.p), std::fabs(m.share[0] - x.share[0]));
+    const double dp = std::abs(m.p - x.p), dshare = std::fabs(m.share[0] - x.share[0]);
+    std::printf("  gap to the next eigenvalue of Z %.3g; |dp| %.1e, |d share| %.1e\n", gap, dp,
+                dshare);
     EXPECT_NEAR(m.p.real(), x.p.real(), 1e-9);
     EXPECT_NEAR(m.p.imag(), x.p.imag(), 1e-9);
     EXPECT_EQ(m.nd, x.nd);
