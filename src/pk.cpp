@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace mistflut {
 
@@ -344,16 +345,22 @@ ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterM
                 hi[r] = 1.0 + d;
             }
         }
+        // The phase's sets so far, w = 1 the report form's: a crossing between
+        // two panels is a node of both (the same w to the bit: panel_node).
+        std::vector<std::pair<double, LeCoefficients>> done{{1.0, phases[r].smith.c}};
         auto coefficients = [&](double w) {
-            LeCoefficients le = phases[r].smith.c;
-            if (w != 1.0) {
+            auto known =
+                std::find_if(done.begin(), done.end(), [w](const auto& d) { return d.first == w; });
+            if (known == done.end()) {
                 Case s = c;
                 s.rfreq = w * lam0;
                 std::vector<char> fresh(c.nblade, 0);
                 fresh[r] = 1;
-                le = case_phases(s, phases, fresh)[r].smith.c;
+                done.emplace_back(w, case_phases(s, phases, fresh)[r].smith.c);
                 ++out.smith_phases;
+                known = done.end() - 1;
             }
+            const LeCoefficients& le = known->second;
             return std::vector<cplx>{le.cfa, le.cma, le.cfq, le.cmq};
         };
         const TermLoads t =

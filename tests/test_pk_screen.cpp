@@ -225,3 +225,32 @@ TEST(PkScreen, CentredBandTakesTheReportFormAtItsMiddleNode)
     }
     EXPECT_GT(centred, c.nblade / 2);
 }
+
+// Expected: on the mistuned TP125 deck the series' coefficient sets are one
+// per distinct node of a phase's panels (panel_node of each panel's level,
+// counted here), w = 1 excepted (the report form's): a crossing between two
+// panels is the last node of one and the first of the next, the same w to
+// the bit, and is computed once.
+TEST(PkScreen, SharedCrossingNodeIsComputedOnce)
+{
+    const Case c = reference_pk_case("fig13_tp125_mistuned.nml", 1, 1);
+    const CaseResult r = report_form(c);
+    const ScreenCoefficients sc = screen_coefficients(c, r.eigen.modes, r.phases);
+    int nodes = 0, shared = 0;
+    for (const PiecewiseSeries& s : sc.phase) {
+        std::vector<double> w;
+        for (const ChebyshevSeries& p : s.panels) {
+            const int n = static_cast<int>(p.coef.size()) - 1;
+            for (int i = 0; i <= n; ++i)
+                w.push_back(panel_node(p.lo, p.hi, i, n, p.branch_lo, p.branch_hi));
+        }
+        const std::size_t all = w.size();
+        std::sort(w.begin(), w.end());
+        w.erase(std::unique(w.begin(), w.end()), w.end());
+        shared += static_cast<int>(all - w.size());
+        nodes += static_cast<int>(w.size() - std::count(w.begin(), w.end(), 1.0));
+    }
+    EXPECT_EQ(sc.smith_phases, nodes);
+    EXPECT_GT(shared, 0);
+    std::printf("  %d coefficient sets, %d crossing nodes shared by two panels\n", nodes, shared);
+}
