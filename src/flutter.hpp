@@ -99,6 +99,12 @@ std::vector<cplx> assemble_z(const FlutterInput& in);
 // NumericalFailure on a singular system or a non-finite entry.
 std::vector<cplx> assemble_z_pk(const FlutterInput& in, double lam0);
 
+// The pair behind that Z, L = I - abar (mu/lam0^2) Abar and R = abar Mbar
+// (N*N row-major each), Z = L^-1 R: Z y = rho y is R y = rho L y.
+void pk_pencil(const FlutterInput& in, double lam0, std::vector<cplx>& l, std::vector<cplx>& r);
+// Z = L^-1 R of such a pair (what assemble_z_pk returns).
+std::vector<cplx> pencil_z(const std::vector<cplx>& l, const std::vector<cplx>& r);
+
 // The outputs of flutter_eigen for a given Z (eigenvalues, shapes, harmonics,
 // shares, sorted) and the sort it uses.
 FlutterResult eigen_of(const FlutterInput& in, std::vector<cplx> z);
@@ -117,6 +123,10 @@ std::vector<double> harmonic_strengths(const std::vector<cplx>& y);
 // The same for nmode families (y of size nmode N, mode-major): strength r is
 // sqrt(sum_i |u_{i,r}|^2), the harmonics of each family combined; largest 1.
 std::vector<double> harmonic_strengths(const std::vector<cplx>& y, int nmode);
+
+// The share of each of the nmode families of y (mode-major) in sum |y|^2
+// (FlutterMode::share).
+std::vector<double> family_shares(const std::vector<cplx>& y, int nmode);
 
 // nu, p, frequency, log decrement and stability of one eigenvalue given p
 // (docs/theory.md §6.3: f = FREF Re sqrt(1+p), delta = 2 pi Im sqrt(1+p)/Re sqrt(1+p)).

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace mistflut {
 
@@ -60,23 +61,23 @@ bool can_reuse(const Case& c, const FlutterMode& m, const std::vector<PhaseResul
         m.harmonics.size() == reuse->size();
 }
 
-// In:  Z (n x n row-major) and a start: the vector y of a mode of a nearby
-//      matrix.
-// Out: the eigenvalue of Z that Rayleigh-quotient iteration reaches from y
-//      (y its vector, unit 2-norm):
-//      w = (Z - rho I)^-1 y, y = w/|w|, rho = y^H Z y, until |Z y - rho y| <=
-//      residual |Z|_F |y| (at most pk_screen_steps solves; then the last rho,
-//      a ranking estimate; converged then false). A singular Z - rho I makes
-//      rho exact.
-cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y, double residual,
-                         bool* converged = nullptr)
+// In:  the pair R, L (n x n row-major; R y = rho L y is Z y = rho y, Z =
+//      L^-1 R: pk_pencil) and a start: the vector y of a mode of a nearby
+//      pair.
+// Out: the eigenvalue that Rayleigh-quotient iteration reaches from y (y its
+//      vector, unit 2-norm): w = (R - rho L)^-1 L y, y = w/|w|, rho = (L
+//      y)^H R y / |L y|^2, until |R y - rho L y| <= residual |R|_F |y| (at
+//      most pk_screen_steps solves; then the last rho, a ranking estimate;
+//      converged then false). A singular R - rho L makes rho exact.
+cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& r, const std::vector<cplx>& l,
+                         std::vector<cplx>& y, double residual, bool* converged = nullptr)
 {
     if (converged) *converged = true;
     const std::size_t nn = static_cast<std::size_t>(n);
-    double zf = 0.0;
-    for (const cplx& v : z) zf += std::norm(v);
-    zf = std::sqrt(zf);
-    std::vector<cplx> zy(nn);
+    double rf = 0.0;
+    for (const cplx& v : r) rf += std::norm(v);
+    rf = std::sqrt(rf);
+    std::vector<cplx> ry(nn), ly(nn);
     LuFactors lu(n, std::vector<cplx>(nn * nn));
     for (int step = 0;; ++step) {
         double yy = 0.0;
@@ -86,25 +87,32 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y
             throw NumericalFailure("IPK = 1 screen: a mode's vector is zero or not finite");
         for (cplx& v : y) v /= ny;
         cplx q(0.0, 0.0);
+        double lyy = 0.0;
         for (std::size_t i = 0; i < nn; ++i) {
-            zy[i] = 0.0;
-            for (std::size_t k = 0; k < nn; ++k) zy[i] += z[i * nn + k] * y[k];
-            q += std::conj(y[i]) * zy[i];
+            ry[i] = 0.0;
+            ly[i] = 0.0;
+            for (std::size_t k = 0; k < nn; ++k) {
+                ry[i] += r[i * nn + k] * y[k];
+                ly[i] += l[i * nn + k] * y[k];
+            }
+            q += std::conj(ly[i]) * ry[i];
+            lyy += std::norm(ly[i]);
         }
-        const cplx rho = q;
+        const cplx rho = q / lyy;
         double res = 0.0;
-        for (std::size_t i = 0; i < nn; ++i) res += std::norm(zy[i] - rho * y[i]);
-        if (std::sqrt(res) <= residual * zf) return rho;
+        for (std::size_t i = 0; i < nn; ++i) res += std::norm(ry[i] - rho * ly[i]);
+        if (std::sqrt(res) <= residual * rf) return rho;
         if (step == pk_screen_steps) {
             if (converged) *converged = false;
             return rho;
         }
-        for (std::size_t i = 0; i < nn; ++i)  // column-major Z - rho I
+        for (std::size_t i = 0; i < nn; ++i)  // column-major R - rho L
             for (std::size_t k = 0; k < nn; ++k)
-                lu.a[i + k * nn] = z[i * nn + k] - (i == k ? rho : cplx(0.0, 0.0));
-        if (lu.factor("IPK = 1 screen Z - rho I", Singular::report) > 0)
-            return rho;  // Z - rho I singular: rho is an eigenvalue
-        lu.solve(y.data(), 1, "IPK = 1 screen Z - rho I");
+                lu.a[i + k * nn] = r[i * nn + k] - rho * l[i * nn + k];
+        if (lu.factor("IPK = 1 screen R - rho L", Singular::report) > 0)
+            return rho;  // R - rho L singular: rho is an eigenvalue
+        y = ly;
+        lu.solve(y.data(), 1, "IPK = 1 screen R - rho L");
     }
 }
 
@@ -112,16 +120,16 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& z, std::vector<cplx>& y
 // Rayleigh-quotient iteration from the last shape instead of a full
 // eigensolve; false (the eigensolve decides) when it does not reach its
 // residual or its vector's overlap |y_old^H y| is below pk_follow_overlap.
-// m as eigen_of's (the shape's largest component 1, its harmonics and nodal
-// diameter) but for the family shares: a consistent mode is taken from the
-// eigensolve (follow_stage).
-bool followed_by_rayleigh(const FlutterInput& in, const std::vector<cplx>& z,
-                          const std::vector<cplx>& shape, FlutterMode& m)
+// m as eigen_of's: the shape's largest component 1, its harmonics, nodal
+// diameter and family shares.
+bool followed_by_rayleigh(const FlutterInput& in, const std::vector<cplx>& l,
+                          const std::vector<cplx>& r, const std::vector<cplx>& shape,
+                          FlutterMode& m)
 {
     std::vector<cplx> y = shape;
     bool converged = false;
     const cplx rho =
-        rayleigh_eigenvalue(static_cast<int>(y.size()), z, y, pk_follow_residual, &converged);
+        rayleigh_eigenvalue(static_cast<int>(y.size()), r, l, y, pk_follow_residual, &converged);
     if (!converged || shape_overlap(shape, y) < pk_follow_overlap) return false;
     m = flutter_mode_from_p(1.0 / rho - 1.0, in.fref_hz);  // Z y = y / Omega^2
     m.nu = rho - 1.0;
@@ -135,6 +143,7 @@ bool followed_by_rayleigh(const FlutterInput& in, const std::vector<cplx>& z,
     m.harmonics = harmonic_strengths(m.shape, in.nmode);
     const auto top = std::max_element(m.harmonics.begin(), m.harmonics.end());
     m.nd = signed_nodal_diameter(static_cast<int>(top - m.harmonics.begin()) + 1, in.nblade);
+    m.share = family_shares(m.shape, in.nmode);
     return true;
 }
 
@@ -190,7 +199,7 @@ namespace {
 // returns the mode with pk_iterations the passes, rf.slope then the slope of
 // f through its last two evaluations (0 with one). The passes that match by
 // shape take the mode by Rayleigh-quotient iteration (followed_by_rayleigh),
-// and the last, without guide, the eigensolve's mode of its vector. With
+// the consistent one too (its residual pk_follow_residual |R|_F). With
 // guide, the phases having a series take its coefficients at lam (no
 // coefficient computed).
 FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
@@ -217,11 +226,13 @@ FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
                                              : skip ? reuse
                                                     : nullptr,
                                          fresh);
-        const std::vector<cplx> z = assemble_z_pk(in, lam0);
+        std::vector<cplx> l, rm;  // the pair behind Z; Z only for a full eigensolve
+        pk_pencil(in, lam0, l, rm);
         const bool first = it == 1 && by_frequency;
         FlutterMode m;
-        const bool quick = !first && followed_by_rayleigh(in, z, shape, m);
-        if (!quick) m = matched_mode(eigen_of(in, z), start, shape, first, lam / lam0);
+        const bool quick = !first && followed_by_rayleigh(in, l, rm, shape, m);
+        if (!quick)
+            m = matched_mode(eigen_of(in, pencil_z(l, rm)), start, shape, first, lam / lam0);
         const double next = lam0 * std::sqrt(1.0 + m.p).real();
         if (!std::isfinite(next) || !(next > 0.0))
             throw NumericalFailure("IPK = 1: a mode's frequency is not positive");
@@ -233,9 +244,6 @@ FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
             rf.slope = rf.evaluated && lam != rf.lam_prev
                 ? (next - lam - rf.f_prev) / (lam - rf.lam_prev)
                 : 0.0;
-            // The consistent mode (not the start of another search) is the
-            // eigensolve's, the one of the iteration's vector.
-            if (quick && !guide) m = matched_mode(eigen_of(in, z), start, m.shape, false, 1.0);
             m.pk_iterations = it;
             m.rfreq_mode = strips ? lam * c.rfreq : lam;  // IBLADE = 3: the reference strip's
             return m;
@@ -337,16 +345,22 @@ ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterM
                 hi[r] = 1.0 + d;
             }
         }
+        // The phase's sets so far, w = 1 the report form's: a crossing between
+        // two panels is a node of both (the same w to the bit: panel_node).
+        std::vector<std::pair<double, LeCoefficients>> done{{1.0, phases[r].smith.c}};
         auto coefficients = [&](double w) {
-            LeCoefficients le = phases[r].smith.c;
-            if (w != 1.0) {
+            auto known =
+                std::find_if(done.begin(), done.end(), [w](const auto& d) { return d.first == w; });
+            if (known == done.end()) {
                 Case s = c;
                 s.rfreq = w * lam0;
                 std::vector<char> fresh(c.nblade, 0);
                 fresh[r] = 1;
-                le = case_phases(s, phases, fresh)[r].smith.c;
+                done.emplace_back(w, case_phases(s, phases, fresh)[r].smith.c);
                 ++out.smith_phases;
+                known = done.end() - 1;
             }
+            const LeCoefficients& le = known->second;
             return std::vector<cplx>{le.cfa, le.cma, le.cfq, le.cmq};
         };
         const TermLoads t =
@@ -419,12 +433,13 @@ void screen_pass(const Case& c, const std::vector<double>& support,
                                              : reuse ? &phases
                                                      : nullptr,
                                          fresh);
-        const std::vector<cplx> z = assemble_z_pk(in, lam0);
+        std::vector<cplx> l, rm;  // the pair behind Z; Z itself is not formed
+        pk_pencil(in, lam0, l, rm);
         ++passes;
         for (std::size_t k = g; k < e; ++k) {
             ScreenTrack& m = t[order[k]];
             const cplx rho =
-                rayleigh_eigenvalue(static_cast<int>(m.y.size()), z, m.y, pk_screen_residual);
+                rayleigh_eigenvalue(static_cast<int>(m.y.size()), rm, l, m.y, pk_screen_residual);
             const cplx pg = 1.0 / rho - 1.0;  // Z y = y / Omega^2, 1 + p = Omega^2
             const double d = m.lam - at, span = at - m.root.lam_prev;
             m.p = d == 0.0 || span == 0.0 ? pg : pg + d * (pg - m.p) / span;
