@@ -51,11 +51,20 @@ std::string check_options(const po::variables_map& vm, const RunOptions& run)
         return "mistflut: error: standard input (-) is given " + std::to_string(stdin_count) +
             " times; allowed '-' once among the decks (standard input can be read only once)";
     const std::pair<const char*, const char*> paths[] = {
-        {"listing", "-o"}, {"csv", "--csv"}, {"plot", "--plot"}};
-    for (const auto& [name, shown] : paths)
-        if (vm.count(name) && vm[name].as<std::string>().empty())
+        {"listing", "-o (--listing)"}, {"csv", "--csv"}, {"plot", "--plot"}};
+    for (const auto& [name, shown] : paths) {
+        if (!vm.count(name)) continue;
+        const std::string path = vm[name].as<std::string>();
+        if (path.empty())
             return std::string("mistflut: error: ") + shown +
                 " is given an empty path; allowed a file or directory name";
+        // "-o --csv out deck": boost takes the next word as the value, whatever it is
+        if (path.size() > 1 && path[0] == '-')
+            return std::string("mistflut: error: ") + shown + " is given '" + path +
+                "', which reads as an option; allowed a file or directory name (one "
+                "beginning with '-' as ./" +
+                path + ")";
+    }
     if (vm.count("ncoll") && !ncoll_allowed(run.ncoll))
         return "mistflut: error: --ncoll " + std::to_string(run.ncoll) +
             " is outside the allowed range " + std::to_string(ncoll_min) + ".." +

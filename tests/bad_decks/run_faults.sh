@@ -128,7 +128,7 @@ listing_missing_dir)
         no_stdout
     fi
     run 2 -o "" good.deck
-    stderr_is "mistflut: error: -o is given an empty path; allowed a file or directory name"
+    stderr_is "mistflut: error: -o (--listing) is given an empty path; allowed a file or directory name"
     run 2 --csv "" good.deck
     stderr_is "mistflut: error: --csv is given an empty path; allowed a file or directory name"
     run 2 --plot "" good.deck
@@ -427,6 +427,14 @@ options)
     run 2 good.deck --csv
     stderr_is "mistflut: error: --csv is given no DIR; allowed --csv DIR
 (mistflut --help lists the options)"
+    # An option word where a path belongs: boost takes it as the path ("-o
+    # --csv x deck" used to write the listing to a file named --csv, no CSV).
+    run 2 -o --csv x good.deck
+    stderr_is "mistflut: error: -o (--listing) is given '--csv', which reads as an option; allowed a file or directory name (one beginning with '-' as ./--csv)"
+    no_stdout
+    [ ! -e ./--csv ] || bad "a file named --csv was written"
+    run 2 --plot --csv x good.deck
+    stderr_is "mistflut: error: --plot is given '--csv', which reads as an option; allowed a file or directory name (one beginning with '-' as ./--csv)"
     run 2 -o a.lst --listing b.lst good.deck
     stderr_is "mistflut: error: option '-o' or '--listing' cannot be specified more than once
 (mistflut --help lists the options)"
