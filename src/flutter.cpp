@@ -173,6 +173,22 @@ std::vector<double> harmonic_strengths(const std::vector<cplx>& y, int nmode)
     return s;
 }
 
+void set_mode_shape(const FlutterInput& in, const cplx* v, FlutterMode& m)
+{
+    const std::size_t nn = static_cast<std::size_t>(in.nblade) * in.nmode;
+    std::vector<double> mag(nn);
+    for (std::size_t k = 0; k < nn; ++k) mag[k] = std::abs(v[k]);
+    const cplx pivot = v[largest_index(mag)];
+    if (!(std::abs(pivot) > 0.0))
+        throw NumericalFailure("flutter_eigen: zgeev returned a zero eigenvector");
+    m.shape.resize(nn);
+    for (std::size_t k = 0; k < nn; ++k) m.shape[k] = v[k] / pivot;
+    m.shape[largest_index(mag)] = cplx(1.0, 0.0);
+    m.harmonics = harmonic_strengths(m.shape, in.nmode);
+    m.nd = signed_nodal_diameter(largest_index(m.harmonics) + 1, in.nblade);
+    m.share = family_shares(m.shape, in.nmode);
+}
+
 FlutterMode flutter_mode_from_p(cplx p, double fref_hz)
 {
     FlutterMode m;
@@ -385,19 +401,7 @@ FlutterResult eigen_of(const FlutterInput& in, std::vector<cplx> z)
                                    " gives no finite p");
         FlutterMode m = flutter_mode_from_p(p, in.fref_hz);
         m.nu = nu;
-        if (want) {
-            std::vector<double> mag(nn);
-            for (std::size_t k = 0; k < nn; ++k) mag[k] = std::abs(vr[j * nn + k]);
-            const cplx pivot = vr[j * nn + largest_index(mag)];
-            if (!(std::abs(pivot) > 0.0))
-                throw NumericalFailure("flutter_eigen: zgeev returned a zero eigenvector");
-            m.shape.resize(nn);
-            for (std::size_t k = 0; k < nn; ++k) m.shape[k] = vr[j * nn + k] / pivot;
-            m.shape[largest_index(mag)] = cplx(1.0, 0.0);
-            m.harmonics = harmonic_strengths(m.shape, in.nmode);
-            m.nd = signed_nodal_diameter(largest_index(m.harmonics) + 1, n);
-            m.share = family_shares(m.shape, in.nmode);
-        }
+        if (want) set_mode_shape(in, &vr[j * nn], m);
         out.modes.push_back(std::move(m));
     }
     std::stable_sort(out.modes.begin(), out.modes.end(), less_mode);

@@ -133,4 +133,10 @@ std::vector<double> family_shares(const std::vector<cplx>& y, int nmode);
 // Throws NumericalFailure when they are not finite (p = -1, Re sqrt(1+p) = 0).
 FlutterMode flutter_mode_from_p(cplx p, double fref_hz);
 
+// m's shape from an eigenvector v (nblade x nmode entries, mode-major): v over
+// its largest component (ties to the lowest index), that component exactly 1;
+// then its harmonics, signed nodal diameter and family shares. Throws
+// NumericalFailure for a zero vector.
+void set_mode_shape(const FlutterInput& in, const cplx* v, FlutterMode& m);
+
 }  // namespace mistflut

@@ -133,17 +133,7 @@ bool followed_by_rayleigh(const FlutterInput& in, const std::vector<cplx>& l,
     if (!converged || shape_overlap(shape, y) < pk_follow_overlap) return false;
     m = flutter_mode_from_p(1.0 / rho - 1.0, in.fref_hz);  // Z y = y / Omega^2
     m.nu = rho - 1.0;
-    std::size_t big = 0;
-    for (std::size_t k = 1; k < y.size(); ++k)
-        if (std::abs(y[k]) > std::abs(y[big])) big = k;
-    const cplx pivot = y[big];
-    m.shape.resize(y.size());
-    for (std::size_t k = 0; k < y.size(); ++k) m.shape[k] = y[k] / pivot;
-    m.shape[big] = cplx(1.0, 0.0);
-    m.harmonics = harmonic_strengths(m.shape, in.nmode);
-    const auto top = std::max_element(m.harmonics.begin(), m.harmonics.end());
-    m.nd = signed_nodal_diameter(static_cast<int>(top - m.harmonics.begin()) + 1, in.nblade);
-    m.share = family_shares(m.shape, in.nmode);
+    set_mode_shape(in, y.data(), m);
     return true;
 }
 
