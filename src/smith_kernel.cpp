@@ -36,7 +36,7 @@ constexpr int kPhaseRestart = 16;
 {
     const int c = f.n1 - 1;
     const double rate0 = ((f.kc + f.ustar) * f.sx + f.M * f.M * f.cx * f.cx * f.lam) / f.a2;
-    const double rate1 = f.h * f.sx / f.a2;
+    const double rate1 = cutoff_rate(f);
     const cplx back = std::conj(step);
     for (int k = 0; k <= c; ++k) {
         if (k == 0) {
@@ -61,7 +61,8 @@ struct MirrorParts {
     const double* decay = nullptr;  // e^{Re(i aX+) |x|} of the ordinary cut-off modes
     double y = 0.0;                 // y(|x|), even
     double ca = 0.0, sa = 0.0;      // cos a, sin a at |x|, a = (phi x + u* t)/2 odd
-    double r[2] = {};               // e^{-b_sigma}, b_sigma = u* sigma y/2, even
+    double b[2] = {};               // b_sigma = u* sigma y/2 = Im psi/2, even
+    double r[2] = {};               // e^{-b_sigma}
     double ch[2] = {}, sh[2] = {};  // cosh, sinh of b_sigma once a pole asks (have_hyp)
     bool have_hyp[2] = {};
 };
@@ -87,14 +88,15 @@ struct MirrorParts {
     }
     mp.phase = phase.data();
     mp.decay = decay.data();
-    const double t = f.sx * ax / f.a2;
-    mp.y = f.cx * f.bm * std::abs(ax) / f.a2;
+    double t;
+    mode_coordinates(f, ax, t, mp.y);
     const double a = 0.5 * (f.phi * ax + f.ustar * t);
     mp.ca = std::cos(a);
     mp.sa = std::sin(a);
     for (int si = 0; si < 2; ++si) {
         const double sigma = si == 0 ? 1.0 : -1.0;
-        mp.r[si] = std::exp(-(0.5 * (f.ustar * (sigma * mp.y))));
+        mp.b[si] = 0.5 * (f.ustar * (sigma * mp.y));
+        mp.r[si] = std::exp(-mp.b[si]);
     }
 }
 
@@ -221,10 +223,8 @@ template <bool Keep>
             const cplx p = f.ta[side][si][0] * pole * (x * f.rs);
             polecoef += p;
             if (!mp.have_hyp[si]) {
-                const double sigma = si == 0 ? 1.0 : -1.0;
-                const double b = 0.5 * (f.ustar * (sigma * mp.y));
-                mp.ch[si] = std::cosh(b);
-                mp.sh[si] = std::sinh(b);
+                mp.ch[si] = std::cosh(mp.b[si]);
+                mp.sh[si] = std::sinh(mp.b[si]);
                 mp.have_hyp[si] = true;
             }
             polereg += p * ehalf * 2.0 * kI * cplx(mp.ch[si] * sa, mp.sh[si] * ca) * rx;
@@ -279,7 +279,8 @@ template <bool Keep>
 [[gnu::always_inline]] inline void log_coefficient_parts(const Flow& f, double ax, double cs[4],
                                                          double r[2])
 {
-    const double t = f.sx * ax / f.a2, y = f.cx * f.bm * std::abs(ax) / f.a2;
+    double t, y;
+    mode_coordinates(f, ax, t, y);
     // e^{i u* zeta_sigma} = e^{-sigma u* y} e^{i u* t}: one angle for both directions
     const double ut = f.ustar * t;
     cs[0] = std::cos(ut);

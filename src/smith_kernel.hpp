@@ -118,12 +118,18 @@ struct TailSample {
     cplx step;
     double log_ax = 0.0;
 };
-// The step of the cut-off modes' phases at x (kernel_regular's explicit modes).
-inline cplx cutoff_step(const Flow& f, double x)
+// The coordinates of the blade point x in the modes' exponents: t = sx x/a2 and
+// y = cx bm |x|/a2 (w = i sigma h (t + i sigma y)); the one formula for the tail samples,
+// the kernel and P.
+inline void mode_coordinates(const Flow& f, double x, double& t, double& y)
 {
-    const double rate1 = f.h * f.sx / f.a2;
-    return std::polar(1.0, rate1 * x);
+    t = f.sx * x / f.a2;
+    y = f.cx * f.bm * std::abs(x) / f.a2;
 }
+// d(Re aX)/dn of the cut-off modes, h sx/a2: their phases' rate per mode.
+inline double cutoff_rate(const Flow& f) { return f.h * f.sx / f.a2; }
+// The step of the cut-off modes' phases at x (kernel_regular's explicit modes).
+inline cplx cutoff_step(const Flow& f, double x) { return std::polar(1.0, cutoff_rate(f) * x); }
 TailSample tail_sample(const Flow& f, double x, int si, bool keep_direct_log);
 // The tail samples of the kernel fits' points, shared by the phases of one cascade: the key is
 // (s, xi, M, n1, jt, keep_direct_log), the 32 most recently made kept. Without a table

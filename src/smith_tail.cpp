@@ -166,7 +166,8 @@ void tail_sums(const Flow& f, cplx q, cplx wraw, double ax, cplx out[kTailOrder 
 TailSample tail_sample(const Flow& f, double x, int si, bool keep_direct_log)
 {
     const double sigma = si == 0 ? 1.0 : -1.0;
-    const double t = f.sx * x / f.a2, y = f.cx * f.bm * std::abs(x) / f.a2;
+    double t, y;
+    mode_coordinates(f, x, t, y);
     TailSample ts;
     ts.w = kI * sigma * f.h * cplx(t, sigma * y);
     const double aq = std::exp(ts.w.real());
