@@ -13,6 +13,7 @@
 #include "flutter.hpp"
 #include "plots.hpp"
 #include "tables.hpp"
+#include "test_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,17 +33,8 @@ using namespace mistflut;
 
 constexpr double deg = pi / 180.0;  // radians per degree (mistflut::pi)
 
-inline std::string slurp(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-inline void spit(const std::string& path, const std::string& text)
-{
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-}
+using test_files::slurp;
+using test_files::spit;
 
 // A fresh directory below the build tree (kept after the run, so the
 // pictures can be looked at: build-dir/test_plots_out/NAME).

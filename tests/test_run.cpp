@@ -12,6 +12,7 @@
 #include "run.hpp"
 #include "studies.hpp"
 #include "tables.hpp"
+#include "test_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -28,11 +29,7 @@ using namespace mistflut;
 
 namespace {
 
-std::string slurp(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using test_files::slurp;
 
 std::vector<std::string> reference_decks()
 {

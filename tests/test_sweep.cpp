@@ -5,22 +5,16 @@
 // mistuning alternates GAMMA = +0.02, -0.02 round the wheel (blade 1 +0.02).
 #include "analysis.hpp"
 #include "deck.hpp"
-#include "deck.hpp"
 #include "listing.hpp"
 #include "parallel.hpp"
 #include "studies.hpp"
+#include "test_files.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
-#include <string>
-#include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 using namespace mistflut;
@@ -245,10 +239,7 @@ TEST(SweepListing, SigmafVerdictIsThatOfTheDecksBlades)
 TEST(SweepListing, PkVerdictSplitsConsistentFromReportFormRoots)
 {
     const std::string path = std::string(MF_SOURCE_DIR) + "/reference_cases/forced_held_speed.nml";
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    Case c = read_deck(text.str(), path, 1).at(0);
+    Case c = read_deck(test_files::slurp(path), path, 1).at(0);
     c.iforce = 0;
     c.nmc = 0;
     c.eta = 0.44;

@@ -4,6 +4,7 @@
 #include "analysis.hpp"
 #include "deck.hpp"
 #include "plots.hpp"
+#include "plots_test_case.hpp"
 #include "studies.hpp"
 #include "sweep.hpp"
 #include "tables.hpp"
@@ -13,59 +14,22 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 using namespace mistflut;
 
 namespace {
 
-std::string slurp(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void spit(const std::string& path, const std::string& text)
-{
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-}
-
-// A fresh directory below the build tree, kept for looking at the pictures.
-std::string fresh_dir(const std::string& name)
-{
-    const std::string root = std::string(MF_BINARY_DIR) + "/test_plots_out";
-    const std::string dir = root + "/" + name;
-    mkdir(root.c_str(), 0777);
-    const std::string clean = "rm -rf '" + dir + "'";
-    if (std::system(clean.c_str()) != 0 || mkdir(dir.c_str(), 0777) != 0)
-        ADD_FAILURE() << "cannot make a fresh " << dir;
-    return dir;
-}
-
-std::string gnuplot_path()
-{
-    const char* p = std::getenv("PATH");
-    return find_gnuplot(p ? p : "");
-}
-
-std::map<std::string, double> read_check(const std::string& path)
-{
-    std::map<std::string, double> m;
-    std::istringstream in(slurp(path));
-    std::string name;
-    double value;
-    while (in >> name >> value) m[name] = value;
-    return m;
-}
+// The picture tests' shared helpers (plots_test_case.hpp).
+using plots_test::fresh_dir;
+using plots_test::gnuplot_path;
+using plots_test::read_check;
+using plots_test::slurp;
+using plots_test::spit;
 
 struct Row {
     double value = 0.0;
