@@ -49,7 +49,7 @@ struct SmithResult {
     LeCoefficients error;  // estimated absolute error of each (converged solution; 0 for legacy)
     int terms = 0;         // pressure series length used
     int modes = 0;         // cascade modes summed explicitly (each side of m = 0)
-    bool near_resonance = false;  // within 1e-6 rad of Eq. (4): value is the limit
+    bool near_resonance = false;  // within 1e-15 rad of Eq. (4): value is the limit
     // Legacy solution's accuracy (legacy only). legacy_indicator: max |C(NCOLL) - C(NCOLL+2)|
     // over the four coefficients on the same kernel (cheap); when it exceeds kLegacySuspect or
     // legacy_error was asked, the converged solution is computed beside it and

@@ -34,9 +34,12 @@ constexpr double kBorderGam = 0.1;
 // Lanes of the tail weights' Horner chains (weighted_tail): kTailOrder + 1 = 17 rounded up
 // to a multiple of four (AVX2's width in doubles).
 constexpr int kWeightLanes = 20;
-// Within kLimitBeta rad of Eq. (4) the value is the limit (the double-root formulas): the
-// secant through the square-root branch point loses half the digits closer than that.
-constexpr double kLimitBeta = 1e-6;
+// Within kLimitBeta rad of Eq. (4) the value is the limit (the double-root formulas): about
+// an ulp of 2 pi, where beta cannot be told from Eq. (4)'s rounded phase. Outside it the
+// ordinary formulas follow the square-root law C0 + a sqrt|d| to rounding (1e-12 rad
+// checked); a wider window returns C0 where the answer is a sqrt|d| away from it (1e-6 rad
+// gave 3e-3 at TP125, M 0.8, with an error estimate of 3e-10).
+constexpr double kLimitBeta = 1e-15;
 // Tail sums in double precision up to this n1, long double beyond: the partial sums over
 // the explicit modes nearly cancel Li_j, losing about log10(n1^J) digits.
 constexpr int kDoubleTail = 32;

@@ -231,12 +231,17 @@ TEST(SmithResonance, SubresonantArcIsBoundedByEq4)
     EXPECT_FALSE(subresonant(c, 1.0));
 }
 
-// Expected: at Eq. (4) the coefficient is finite and flagged near_resonance; within 1e-6 rad
-// it is the limit (the same value to 1e-7, the slope times 1e-7); just outside it is
-// continuous with the limit (square-root approach: |dC| ~ sqrt(d beta), so 1e-5 rad moves it
-// by ~1e-2; the bound 0.05 is that times 5). The change is sharp exactly there: the secant
-// slope over 2e-6 rad exceeds that over 2e-4 rad by about sqrt(100) = 10 (checked > 5),
-// whereas at an ordinary phase (1 rad) the two slopes agree within 20%.
+// Expected: at Eq. (4) the coefficient is finite and flagged near_resonance (the limit,
+// kLimitBeta = 1e-15 rad: about an ulp of 2 pi); off it the value follows the square-root
+// approach C(b0 + d) = C0 + a sqrt|d| + b |d| + ... all the way in, so |C - C0| / sqrt|d| at
+// d = 1e-8, 1e-10 and 1e-12 rad is the same as at 1e-6 to 2 % (the next term changes the
+// ratio by (b/a) sqrt|d|, measured at most 0.7 % at 1e-6 on five cascades; rounding, eps/|gam|
+// of a coefficient, is 1e-10 of it at 1e-12). A window returning the limit wider than the
+// nearest d (the former 1e-6 rad) makes that ratio about 0 there: the value off by a sqrt|d|,
+// 2e-3 at 1e-7 rad here. Just outside 1e-6 rad the value is continuous with the limit (1e-5
+// rad moves it by ~1e-2; the bound 0.05 is that times 5), and the change is sharp exactly
+// there: the secant slope over 2e-6 rad exceeds that over 2e-4 rad by about sqrt(100) = 10
+// (checked > 5), whereas at an ordinary phase (1 rad) the two slopes agree within 20%.
 TEST(SmithResonance, FiniteAndSharpExactlyAtEq4)
 {
     const Cascade c = tp125();
@@ -246,13 +251,17 @@ TEST(SmithResonance, FiniteAndSharpExactlyAtEq4)
         EXPECT_TRUE(at.near_resonance);
         for (cplx z : {at.c.cfa, at.c.cma, at.c.cfq, at.c.cmq})
             EXPECT_TRUE(std::isfinite(z.real()) && std::isfinite(z.imag()));
-        const SmithResult in = smith_coefficients(c, b0 + 1e-7, legacy(5));
-        EXPECT_TRUE(in.near_resonance);
-        EXPECT_LT(maxdiff(at.c, in.c), 1e-6);
         for (double sgn : {-1.0, 1.0}) {
+            auto root_slope = [&](double d) {
+                const SmithResult v = smith_coefficients(c, b0 + sgn * d, legacy(5));
+                EXPECT_FALSE(v.near_resonance) << "d = " << d;
+                return maxdiff(v.c, at.c) / std::sqrt(d);
+            };
+            const double a = root_slope(1e-6);
+            for (double d : {1e-8, 1e-10, 1e-12})
+                EXPECT_NEAR(root_slope(d) / a, 1.0, 0.02) << "b0=" << b0 << " side " << sgn;
             const SmithResult n1 = smith_coefficients(c, b0 + sgn * 2e-6, legacy(5));
             const SmithResult n2 = smith_coefficients(c, b0 + sgn * 2e-4, legacy(5));
-            EXPECT_FALSE(n1.near_resonance);
             EXPECT_LT(maxdiff(n1.c, at.c), 0.05);
             const double slope1 = maxdiff(n1.c, at.c) / 2e-6;
             const double slope2 = maxdiff(n2.c, at.c) / 2e-4;

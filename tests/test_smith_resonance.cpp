@@ -111,7 +111,7 @@ TEST(SmithResonance, Eq4AndSubresonantArc)
 // Expected: smith.hpp's claim that at Eq. (4) the value returned is the limit, from both sides.
 // Near a resonance C(beta_AR + d) = C0 + a sqrt|d| + b |d| + c |d|^(3/2) + ... on each side (the
 // cut-off mode's gamma ~ sqrt|d|), so Richardson in h = sqrt|d| with d = 4e-6, 1.6e-5, 6.4e-5
-// (all outside the routine's 1e-6 limit window): R1 = 2 C(h) - C(2h), R2 = (4 R1(h) - R1(2h))/3
+// (off the routine's 1e-15 rad limit window): R1 = 2 C(h) - C(2h), R2 = (4 R1(h) - R1(2h))/3
 // approach C0 by a factor ~h |c/a| per step (measured 0.03 to 0.12 at these cases). Test: with
 // C0 the routine's value at beta_AR, |R1 - C0| < 0.3 |C(h) - C0| and |R2 - C0| < 0.3 |R1 - C0|,
 // each side, each coefficient; a C0 off by a few 1e-4 or more (the size of |R1 - R2| here)
