@@ -577,3 +577,24 @@ TEST(ForcedPk, ListingSaysWhenThePeakIsOnANearlyNeutralMode)
         << s;
     EXPECT_EQ(s.find("FLUTTERS"), std::string::npos) << s;
 }
+
+// (10) Panels next to a resonance crossing reach the tolerance: (9)'s rotor over
+// the band of the forced_held_speed listing, Omega 0.9342278 to 1.0587085 (FREF
+// 1000 Hz), which holds the crossing at 1034.439 Hz. Expected: every panel's
+// bound at most held_speed_tolerance (1e-6), the converged flag set. The series
+// of a function analytic in each panel's s reaches it; it stopped at 64
+// intervals with 1.08e-3 while Smith's routine returned the resonance limit
+// within 1e-6 rad of Eq. (4), a jump of a sqrt|d| that the finest nodes next
+// to the crossing straddled (docs/theory.md §4.12).
+TEST(ForcedPk, PanelsNextToACrossingReachTheTolerance)
+{
+    Case c = torsion_case();
+    c.eta = 0.53;
+    c.eo = 3;
+    std::fill(c.dpi.begin(), c.dpi.end(), 0.0);
+    for (double& g : c.gamma) g *= 0.25;
+    const FrequencyLoads l = interpolate_loads(c, 0.9342278, 1.0587085);
+    EXPECT_FALSE(l.crossings.empty());
+    EXPECT_TRUE(l.converged);
+    EXPECT_LE(l.bound, held_speed_tolerance);
+}
