@@ -344,6 +344,7 @@ ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterM
             if (known == done.end()) {
                 Case s = c;
                 s.rfreq = w * lam0;
+                s.atol = std::max(c.atol, pk_screen_atol);
                 std::vector<char> fresh(c.nblade, 0);
                 fresh[r] = 1;
                 done.emplace_back(w, case_phases(s, phases, fresh)[r].smith.c);

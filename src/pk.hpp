@@ -49,6 +49,11 @@ constexpr int pk_screen_start = 1;
 constexpr double pk_screen_tolerance = 2e-2;
 constexpr int pk_screen_max_intervals = 16;
 constexpr double pk_screen_margin = 0.1;
+// The series' nodes are Smith's converged coefficients to this ATOL (or the
+// deck's, if looser; ICONV = 1): below the series' own error (its bound
+// pk_screen_tolerance; the kept level's error 1e-7 to 1e-4) and the screen's
+// pk_screen_settle. The follow's exact passes take the deck's ATOL.
+constexpr double pk_screen_atol = 1e-6;
 
 // The screen (docs/theory.md §8.1): every report-form mode's eigenvalue near
 // its own frequency; interpolate false: every phase computed exactly at each
