@@ -235,7 +235,7 @@ TEST(SmithResonance, SubresonantArcIsBoundedByEq4)
 // kLimitBeta = 1e-15 rad: about an ulp of 2 pi); off it the value follows the square-root
 // approach C(b0 + d) = C0 + a sqrt|d| + b |d| + ... all the way in, so |C - C0| / sqrt|d| at
 // d = 1e-8, 1e-10 and 1e-12 rad is the same as at 1e-6 to 2 % (the next term changes the
-// ratio by (b/a) sqrt|d|, measured at most 0.7 % at 1e-6 on five cascades; rounding, eps/|gam|
+// ratio by (b/a) sqrt|d|, measured at most 0.8 % at 1e-6 on five cascades; rounding, eps/|gam|
 // of a coefficient, is 1e-10 of it at 1e-12). A window returning the limit wider than the
 // nearest d (the former 1e-6 rad) makes that ratio about 0 there: the value off by a sqrt|d|,
 // 2e-3 at 1e-7 rad here. Just outside 1e-6 rad the value is continuous with the limit (1e-5
