@@ -377,6 +377,54 @@ std::vector<cplx> pencil_z(const std::vector<cplx>& l, const std::vector<cplx>& 
     return z;
 }
 
+// Rayleigh-quotient iteration on the pair (flutter.hpp); the screen's and the follow's.
+cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& r, const std::vector<cplx>& l,
+                         std::vector<cplx>& y, double residual, int max_steps, bool* converged)
+{
+    if (converged) *converged = true;
+    const std::size_t nn = static_cast<std::size_t>(n);
+    double rf = 0.0;
+    for (const cplx& v : r) rf += std::norm(v);
+    rf = std::sqrt(rf);
+    std::vector<cplx> ry(nn), ly(nn);
+    LuFactors lu(n, std::vector<cplx>(nn * nn));
+    for (int step = 0;; ++step) {
+        double yy = 0.0;
+        for (const cplx& v : y) yy += std::norm(v);
+        const double ny = std::sqrt(yy);
+        if (!(ny > 0.0) || !std::isfinite(ny))
+            throw NumericalFailure("IPK = 1 screen: a mode's vector is zero or not finite");
+        for (cplx& v : y) v /= ny;
+        cplx q(0.0, 0.0);
+        double lyy = 0.0;
+        for (std::size_t i = 0; i < nn; ++i) {
+            ry[i] = 0.0;
+            ly[i] = 0.0;
+            for (std::size_t k = 0; k < nn; ++k) {
+                ry[i] += r[i * nn + k] * y[k];
+                ly[i] += l[i * nn + k] * y[k];
+            }
+            q += std::conj(ly[i]) * ry[i];
+            lyy += std::norm(ly[i]);
+        }
+        const cplx rho = q / lyy;
+        double res = 0.0;
+        for (std::size_t i = 0; i < nn; ++i) res += std::norm(ry[i] - rho * ly[i]);
+        if (std::sqrt(res) <= residual * rf) return rho;
+        if (step == max_steps) {
+            if (converged) *converged = false;
+            return rho;
+        }
+        for (std::size_t i = 0; i < nn; ++i)  // column-major R - rho L
+            for (std::size_t k = 0; k < nn; ++k)
+                lu.a[i + k * nn] = r[i * nn + k] - rho * l[i * nn + k];
+        if (lu.factor("IPK = 1 screen R - rho L", Singular::report) > 0)
+            return rho;  // R - rho L singular: rho is an eigenvalue
+        y = ly;
+        lu.solve(y.data(), 1, "IPK = 1 screen R - rho L");
+    }
+}
+
 void sort_modes(std::vector<FlutterMode>& modes)
 {
     std::stable_sort(modes.begin(), modes.end(), less_mode);

@@ -104,6 +104,15 @@ std::vector<cplx> assemble_z_pk(const FlutterInput& in, double lam0);
 void pk_pencil(const FlutterInput& in, double lam0, std::vector<cplx>& l, std::vector<cplx>& r);
 // Z = L^-1 R of such a pair (what assemble_z_pk returns).
 std::vector<cplx> pencil_z(const std::vector<cplx>& l, const std::vector<cplx>& r);
+// The eigenvalue of R y = rho L y (n x n row-major; Z y = rho y, Z = L^-1 R)
+// that Rayleigh-quotient iteration reaches from the vector y of a mode of a
+// nearby pair: w = (R - rho L)^-1 L y, y = w/|w|, rho = (L y)^H R y / |L y|^2,
+// until |R y - rho L y| <= residual |R|_F |y| (y then unit 2-norm), at most
+// max_steps solves (then the last rho; converged false). A singular R - rho L
+// makes rho exact.
+cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& r, const std::vector<cplx>& l,
+                         std::vector<cplx>& y, double residual, int max_steps,
+                         bool* converged = nullptr);
 
 // The outputs of flutter_eigen for a given Z (eigenvalues, shapes, harmonics,
 // shares, sorted) and the sort it uses.

@@ -61,61 +61,6 @@ bool can_reuse(const Case& c, const FlutterMode& m, const std::vector<PhaseResul
         m.harmonics.size() == reuse->size();
 }
 
-// In:  the pair R, L (n x n row-major; R y = rho L y is Z y = rho y, Z =
-//      L^-1 R: pk_pencil) and a start: the vector y of a mode of a nearby
-//      pair.
-// Out: the eigenvalue that Rayleigh-quotient iteration reaches from y (y its
-//      vector, unit 2-norm): w = (R - rho L)^-1 L y, y = w/|w|, rho = (L
-//      y)^H R y / |L y|^2, until |R y - rho L y| <= residual |R|_F |y| (at
-//      most pk_screen_steps solves; then the last rho, a ranking estimate;
-//      converged then false). A singular R - rho L makes rho exact.
-cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& r, const std::vector<cplx>& l,
-                         std::vector<cplx>& y, double residual, bool* converged = nullptr)
-{
-    if (converged) *converged = true;
-    const std::size_t nn = static_cast<std::size_t>(n);
-    double rf = 0.0;
-    for (const cplx& v : r) rf += std::norm(v);
-    rf = std::sqrt(rf);
-    std::vector<cplx> ry(nn), ly(nn);
-    LuFactors lu(n, std::vector<cplx>(nn * nn));
-    for (int step = 0;; ++step) {
-        double yy = 0.0;
-        for (const cplx& v : y) yy += std::norm(v);
-        const double ny = std::sqrt(yy);
-        if (!(ny > 0.0) || !std::isfinite(ny))
-            throw NumericalFailure("IPK = 1 screen: a mode's vector is zero or not finite");
-        for (cplx& v : y) v /= ny;
-        cplx q(0.0, 0.0);
-        double lyy = 0.0;
-        for (std::size_t i = 0; i < nn; ++i) {
-            ry[i] = 0.0;
-            ly[i] = 0.0;
-            for (std::size_t k = 0; k < nn; ++k) {
-                ry[i] += r[i * nn + k] * y[k];
-                ly[i] += l[i * nn + k] * y[k];
-            }
-            q += std::conj(ly[i]) * ry[i];
-            lyy += std::norm(ly[i]);
-        }
-        const cplx rho = q / lyy;
-        double res = 0.0;
-        for (std::size_t i = 0; i < nn; ++i) res += std::norm(ry[i] - rho * ly[i]);
-        if (std::sqrt(res) <= residual * rf) return rho;
-        if (step == pk_screen_steps) {
-            if (converged) *converged = false;
-            return rho;
-        }
-        for (std::size_t i = 0; i < nn; ++i)  // column-major R - rho L
-            for (std::size_t k = 0; k < nn; ++k)
-                lu.a[i + k * nn] = r[i * nn + k] - rho * l[i * nn + k];
-        if (lu.factor("IPK = 1 screen R - rho L", Singular::report) > 0)
-            return rho;  // R - rho L singular: rho is an eigenvalue
-        y = ly;
-        lu.solve(y.data(), 1, "IPK = 1 screen R - rho L");
-    }
-}
-
 // A pass that matches by shape (follow_stage): the followed mode m by
 // Rayleigh-quotient iteration from the last shape instead of a full
 // eigensolve; false (the eigensolve decides) when it does not reach its
@@ -128,8 +73,8 @@ bool followed_by_rayleigh(const FlutterInput& in, const std::vector<cplx>& l,
 {
     std::vector<cplx> y = shape;
     bool converged = false;
-    const cplx rho =
-        rayleigh_eigenvalue(static_cast<int>(y.size()), r, l, y, pk_follow_residual, &converged);
+    const cplx rho = rayleigh_eigenvalue(static_cast<int>(y.size()), r, l, y, pk_follow_residual,
+                                         pk_screen_steps, &converged);
     if (!converged || shape_overlap(shape, y) < pk_follow_overlap) return false;
     m = flutter_mode_from_p(1.0 / rho - 1.0, in.fref_hz);  // Z y = y / Omega^2
     m.nu = rho - 1.0;
@@ -246,6 +191,74 @@ FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
     throw NumericalFailure(msg.str());
 }
 
+// In:  a tuned row's mode (at most two phases present, their coefficients
+//      exact: no guide), its start and the fixed point found from it.
+// Out: the least stable fixed point of its branch between lam0, the start's
+//      report-form lam and the one found: f = g - lam at those ends and at
+//      the present phases' resonance crossings between (g has a square-root
+//      cusp there and the search may pass a root); each interval where f
+//      changes sign and that does not hold the root found is searched
+//      within its bracket (a jump there, no fixed point, is passed over).
+FlutterMode least_stable_on_branch(const Case& c, const std::vector<double>& support,
+                                   const FlutterMode& start, double dfr,
+                                   const std::vector<PhaseResult>* reuse, const FlutterMode& found)
+{
+    std::vector<char> fresh(c.nblade, 0);
+    int present = 0;
+    for (int r = 0; can_reuse(c, start, reuse) && r < c.nblade; ++r) {
+        fresh[r] = std::max(start.harmonics[r], found.harmonics[r]) > pk_phase_floor;
+        present += fresh[r];
+    }
+    if (present == 0 || present > 2 || c.iaero != 1) return found;
+    const double lam0 = c.rfreq, root = found.rfreq_mode;
+    std::vector<std::pair<double, double>> at{
+        {lam0, lam0 * std::sqrt(1.0 + start.p).real() - lam0}};
+    const double lo = std::min({lam0, at[0].second + lam0, root});
+    const double hi = std::max({lam0, at[0].second + lam0, root});
+    const std::vector<std::vector<double>> cross =
+        phase_resonance_crossings(c, lo / lam0, hi / lam0);
+    std::vector<double> lams{lo, hi, root};
+    for (int r = 0; r < c.nblade; ++r)
+        for (double w : cross[r])
+            if (fresh[r] && w * lam0 > lo && w * lam0 < hi) lams.push_back(w * lam0);
+    std::sort(lams.begin(), lams.end());
+    lams.erase(std::unique(lams.begin(), lams.end()), lams.end());
+    for (double lam : lams) {  // f at each (the report form's at lam0, 0 at the root)
+        if (lam == lam0 || lam == root) {
+            if (lam == root) at.emplace_back(root, 0.0);
+            continue;
+        }
+        const FlutterInput in = pk_input(c, support, lam, dfr, reuse, fresh);
+        std::vector<cplx> l, rm;
+        pk_pencil(in, lam0, l, rm);
+        FlutterMode m;
+        if (!followed_by_rayleigh(in, l, rm, found.shape, m))
+            m = matched_mode(eigen_of(in, pencil_z(l, rm)), found, found.shape, false, 1.0);
+        at.emplace_back(lam, lam0 * std::sqrt(1.0 + m.p).real() - lam);
+    }
+    std::sort(at.begin(), at.end());
+    FlutterMode best = found;
+    for (std::size_t k = 0; k + 1 < at.size(); ++k) {
+        const auto [a, fa] = at[k];
+        const auto [b, fb] = at[k + 1];
+        if (a == root || b == root || fa == 0.0 || fb == 0.0 || (fa > 0.0) == (fb > 0.0)) continue;
+        PkRoot rf;
+        rf.bracket = rf.evaluated = true;
+        rf.a = rf.lam_prev = a;
+        rf.fa = rf.f_prev = fa;
+        rf.b = b;
+        rf.fb = fb;
+        double lam = a - fa * (b - a) / (fb - fa);
+        std::vector<cplx> shape = found.shape;
+        try {
+            const FlutterMode x =
+                follow_stage(c, support, found, dfr, reuse, nullptr, lam, shape, rf, false);
+            if (x.p.imag() < best.p.imag()) best = x;
+        } catch (const NumericalFailure&) {}  // a jump across the crossing: no fixed point
+    }
+    return best;
+}
+
 }  // namespace
 
 FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
@@ -284,8 +297,9 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
             by_frequency = false;
         } catch (const NumericalFailure&) {}
     }
-    return follow_stage(c, support, start, damping_frequency_ratio, reuse, nullptr, lam, shape, rf,
-                        by_frequency);
+    const FlutterMode found = follow_stage(c, support, start, damping_frequency_ratio, reuse,
+                                           nullptr, lam, shape, rf, by_frequency);
+    return least_stable_on_branch(c, support, start, damping_frequency_ratio, reuse, found);
 }
 
 ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterMode>& modes,
@@ -429,8 +443,8 @@ void screen_pass(const Case& c, const std::vector<double>& support,
         ++passes;
         for (std::size_t k = g; k < e; ++k) {
             ScreenTrack& m = t[order[k]];
-            const cplx rho =
-                rayleigh_eigenvalue(static_cast<int>(m.y.size()), rm, l, m.y, pk_screen_residual);
+            const cplx rho = rayleigh_eigenvalue(static_cast<int>(m.y.size()), rm, l, m.y,
+                                                 pk_screen_residual, pk_screen_steps);
             const cplx pg = 1.0 / rho - 1.0;  // Z y = y / Omega^2, 1 + p = Omega^2
             const double d = m.lam - at, span = at - m.root.lam_prev;
             m.p = d == 0.0 || span == 0.0 ? pg : pg + d * (pg - m.p) / span;
