@@ -116,9 +116,9 @@ std::string pk_columns(const Case& c, const FlutterMode& m)
 std::string pk_note(const Case& c)
 {
     if (c.ipk != 1) return "";
-    const std::string which = c.npk == 0
-        ? "EVERY MODE"
-        : "THE " + std::to_string(c.npk) + " LEAST STABLE OF A SCREEN OF EVERY MODE";
+    const std::string which = c.npk == 0 ? "EVERY MODE"
+                                         : "THE " + std::to_string(c.npk) +
+            " LEAST STABLE OF A SCREEN OF EVERY MODE (A TUNED ROW: AND OF THE\n  REPORT FORM)";
     const std::string s = "  IPK = 1: " + which +
         " MADE FREQUENCY-CONSISTENT (FLOW SPEED HELD,\n"
         "  COEFFICIENTS AT RFREQ MODE = RFREQ RE SQRT(1+P))";
@@ -135,8 +135,9 @@ std::string pk_verdict_caveat(const Case& c)
         ": EVERY MODE WAS SCREENED BY A LOOSE P-K ITERATION (LAM TO 1E-3) AND ONLY THE\n"
         "   SCREEN'S " +
         std::to_string(c.npk) +
-        " LEAST STABLE FOLLOWED TO CONSISTENCY; A MODE THE SCREEN RANKS LOWER MAY STILL\n"
-        "   SETTLE LESS STABLE. NPK = 0 FOLLOWS EVERY MODE.)\n";
+        " LEAST STABLE FOLLOWED TO CONSISTENCY (A TUNED ROW: ALSO THE REPORT FORM'S); A\n"
+        "   MODE THE SCREEN RANKS LOWER MAY STILL SETTLE LESS STABLE. NPK = 0 FOLLOWS EVERY\n"
+        "   MODE.)\n";
 }
 
 }  // namespace mistflut

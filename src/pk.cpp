@@ -537,6 +537,15 @@ void make_frequency_consistent(const Case& c, const std::vector<double>& support
             return pa.real() < pb.real();
         });
         follow.resize(c.npk);
+        // A tuned row (no phase interpolated: every follow a few exact sets)
+        // also follows the report form's NPK least stable (modes is in its
+        // order): the screen can settle on another fixed point of a branch
+        // than its least stable one (tuned TP125 at RFREQ 1.878: ND -5's
+        // screen estimate Im p 0.021, its consistent mode -0.0021).
+        bool tuned = c.iblade != 3 && guide.phase.size() == n;
+        for (const PiecewiseSeries& p : guide.phase) tuned = tuned && p.panels.empty();
+        for (std::size_t j = 0; tuned && j < static_cast<std::size_t>(c.npk); ++j)
+            if (std::find(follow.begin(), follow.end(), j) == follow.end()) follow.push_back(j);
     }
     std::vector<char> followed(n, 0);
     std::vector<FlutterMode> out;

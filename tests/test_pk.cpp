@@ -408,8 +408,10 @@ namespace {
 // fixed point, lam to 2 pk_tolerance lam (each stopped within pk_tolerance of
 // it, the map contracting) and p to 10 pk_tolerance (that lam times |dp/dlam|
 // lam0, below 5 on these decks: the p-k passes move Im p by at most 0.05 for
-// lam moving by 0.05). Returns NPK = 0's least stable mode.
-FlutterMode expect_screen_finds_least_stable(const Case& one)
+// lam moving by 0.05). followed: the modes NPK = 1 makes consistent (a tuned
+// row also follows the report form's NPK least stable). Returns NPK = 0's
+// least stable mode.
+FlutterMode expect_screen_finds_least_stable(const Case& one, int followed)
 {
     Case all = one;
     all.npk = 0;
@@ -422,7 +424,7 @@ FlutterMode expect_screen_finds_least_stable(const Case& one)
     EXPECT_EQ(m1.nd, m0.nd);
     int consistent = 0;
     for (const FlutterMode& m : r1.eigen.modes) consistent += m.pk_iterations > 0;
-    EXPECT_EQ(consistent, one.npk);
+    EXPECT_EQ(consistent, followed);
     return m0;
 }
 
@@ -436,18 +438,19 @@ FlutterMode expect_screen_finds_least_stable(const Case& one)
 // -0.0083 near 1140 Hz, NPK = 0's listing as theory §8.1 quotes it; 1e-3 on the value,
 // 1 Hz on the frequency: only to identify the mode); the listing's caveat
 // says a mode the screen ranks lower may still settle less stable, and the
-// verdict's count keeps the one consistent mode apart from the 37 report-form
-// ones (consistent_split: "1 OF 1 CONSISTENT").
+// verdict's count keeps the two consistent modes (the screen's ND -5 and, a
+// tuned row, the report form's least stable ND -7) apart from the 36
+// report-form ones (consistent_split: "1 OF 2 CONSISTENT").
 TEST(PkMethod, ScreenFindsTheLeastStableAtTp125)
 {
     const Case one = reference_pk_case("fig09_tp125.nml", 1, 1);
-    const FlutterMode m0 = expect_screen_finds_least_stable(one);
+    const FlutterMode m0 = expect_screen_finds_least_stable(one, 2);
     EXPECT_NEAR(m0.p.imag(), -0.0083, 1e-3);
     EXPECT_NEAR(m0.freq_hz, 1140.0, 1.0);
     EXPECT_EQ(m0.nd, -5);
     const std::string listing = case_listing(one, analyse_case(one));
     EXPECT_NE(listing.find("VERDICT: FLUTTER"), std::string::npos);
-    EXPECT_NE(listing.find("IM P < 0: 1 OF 1 CONSISTENT, "), std::string::npos);
+    EXPECT_NE(listing.find("IM P < 0: 1 OF 2 CONSISTENT, "), std::string::npos);
     EXPECT_NE(listing.find("EVERY MODE WAS SCREENED BY A LOOSE P-K ITERATION"), std::string::npos);
 }
 
@@ -459,8 +462,22 @@ TEST(PkMethod, ScreenFindsTheLeastStableAtTp125)
 // near 1.8507; the screen's loose iteration follows it there.
 TEST(PkMethod, ScreenFindsTheLeastStableOfTheSixBladeRow)
 {
-    const FlutterMode m0 = expect_screen_finds_least_stable(six_blade_case(1));
+    const FlutterMode m0 = expect_screen_finds_least_stable(six_blade_case(1), 1);
     EXPECT_EQ(m0.nd, -1);
+}
+
+// Expected: tuned TP125 at RFREQ 1.878 (3 % above the deck's), NPK = 1 gives
+// NPK = 0's least stable consistent mode, ND -5 (Im p -0.0021 at lam 1.915):
+// the screen's loose iteration settles ND -5 on another fixed point of its
+// branch (Im p +0.021) and ranks ND -4 (+0.0067) first, but ND -5 is the
+// report form's least stable (Im p -0.011), which a tuned row follows too.
+TEST(PkMethod, TunedRowAlsoFollowsTheReportFormsLeastStable)
+{
+    Case one = reference_pk_case("fig09_tp125.nml", 1, 1);
+    one.rfreq = 1.878;
+    const FlutterMode m0 = expect_screen_finds_least_stable(one, 2);
+    EXPECT_EQ(m0.nd, -5);
+    EXPECT_LT(m0.p.imag(), 0.0);
 }
 
 // Expected: the screen's estimate of every mode of the six-blade row is near
