@@ -274,10 +274,20 @@ static std::string sweep_section(const Case& c, const SweepResult& sw)
         s += "  FLUTTER BOUNDARIES (LEAST DAMPING ZERO; BRACKETED TO 5E-7, SO THE SIX DECIMALS ARE"
              " GOOD TO 1E-6 IN " +
             c.sweep + ")\n";
-        for (const Boundary& b : sw.boundaries)
+        for (const Boundary& b : sw.boundaries) {
             s += printf_string("    %s = %s   FREQ HZ = %s   ND = %4d\n", c.sweep.c_str(),
                                fortran_f(b.value, 15, 6).c_str(),
                                fortran_f(b.freq_hz, 10, 3).c_str(), b.nd);
+            if (b.jump())
+                s += printf_string(
+                    "      A JUMP, NOT A ZERO: LEAST DAMPING %s AND %s AT THE ENDS OF ITS 5E-7"
+                    " BRACKET\n      (THE LEAST STABLE FIXED POINT ENDS OR ANOTHER MODE TAKES"
+                    " OVER THERE%s)\n",
+                    fortran_f(b.below, 10, 6).c_str(), fortran_f(b.above, 10, 6).c_str(),
+                    c.npk > 0 ? "; NPK > 0 MAY NOT FOLLOW A MODE THAT FLUTTERS BEYOND IT:"
+                                " NPK = 0 FOLLOWS EVERY MODE"
+                              : "");
+        }
     }
     return s;
 }

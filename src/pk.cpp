@@ -193,12 +193,13 @@ FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
 
 // In:  a tuned row's mode (at most two phases present, their coefficients
 //      exact: no guide), its start and the fixed point found from it.
-// Out: the least stable fixed point of its branch between lam0, the start's
-//      report-form lam and the one found: f = g - lam at those ends and at
-//      the present phases' resonance crossings between (g has a square-root
-//      cusp there and the search may pass a root); each interval where f
-//      changes sign and that does not hold the root found is searched
-//      within its bracket (a jump there, no fixed point, is passed over).
+// Out: the least stable fixed point of its branch within lam0 +- twice the
+//      larger of the start's report-form and the found root's distance from
+//      lam0: f = g - lam at those ends and at the present phases' resonance
+//      crossings between (g has a square-root cusp there and the search may
+//      pass a root); each interval where f changes sign and that does not
+//      hold the root found is searched within its bracket (a jump there, no
+//      fixed point, is passed over).
 FlutterMode least_stable_on_branch(const Case& c, const std::vector<double>& support,
                                    const FlutterMode& start, double dfr,
                                    const std::vector<PhaseResult>* reuse, const FlutterMode& found)
@@ -213,8 +214,8 @@ FlutterMode least_stable_on_branch(const Case& c, const std::vector<double>& sup
     const double lam0 = c.rfreq, root = found.rfreq_mode;
     std::vector<std::pair<double, double>> at{
         {lam0, lam0 * std::sqrt(1.0 + start.p).real() - lam0}};
-    const double lo = std::min({lam0, at[0].second + lam0, root});
-    const double hi = std::max({lam0, at[0].second + lam0, root});
+    const double reach = 2.0 * std::max(std::fabs(at[0].second), std::fabs(root - lam0));
+    const double lo = std::max(0.5 * lam0, lam0 - reach), hi = lam0 + reach;
     const std::vector<std::vector<double>> cross =
         phase_resonance_crossings(c, lo / lam0, hi / lam0);
     std::vector<double> lams{lo, hi, root};

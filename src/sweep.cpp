@@ -405,29 +405,32 @@ Boundary bracket_boundary(const NodeEvaluator& eval, double a, double fa, double
 {
     const int threads = eval.inner_threads();
     int side = 0;
+    double da = fa, db = fb;  // the least damping at a and b (fa, fb get halved)
     for (int it = 0; it < 200 && std::fabs(b - a) > boundary_tolerance * 0.5; ++it) {
         double x = (a * fb - b * fa) / (fb - fa);
         if (!(x > std::min(a, b) && x < std::max(a, b))) x = 0.5 * (a + b);
         const double fx = eval(x, NodeKind::Refined, threads).least.min_damping;
         if (fx == 0.0) {
             a = b = x;
+            da = db = 0.0;
             break;
         }
         if ((fx < 0.0) == (fb < 0.0)) {
             b = x;
-            fb = fx;
+            fb = db = fx;
             if (side == -1) fa *= 0.5;
             side = -1;
         } else {
             a = x;
-            fa = fx;
+            fa = da = fx;
             if (side == 1) fb *= 0.5;
             side = 1;
         }
     }
     const double root = 0.5 * (a + b);
     const SweepPoint at = eval(root, NodeKind::Refined, threads);
-    return Boundary{root, at.least.freq_hz, at.least.nd};
+    const bool up = a < b;
+    return Boundary{root, at.least.freq_hz, at.least.nd, up ? da : db, up ? db : da};
 }
 
 // Step 4: a boundary at every node where the least damping is exactly zero

@@ -25,6 +25,7 @@
 #include "analysis.hpp"
 #include "deck.hpp"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -70,7 +71,21 @@ struct Boundary {
     double value = 0.0;  // where the least damping is zero, to 1e-6
     double freq_hz = 0.0;
     int nd = 0;
+    // The least damping at the ends of the closed bracket (0 at an exact zero
+    // node). Both above jump_damping in size: the sign changes by a jump (the
+    // least stable fixed point ends or changes mode there, IPK = 1 near a
+    // resonance crossing), not through a zero of one mode's damping.
+    double below = 0.0, above = 0.0;
+    bool jump() const;
 };
+// A least damping that is continuous with a slope S has |Im p| <= S w at the
+// ends of a bracket of width w (5e-7 of the value) round its zero: 1e-4 there
+// is a slope of 200, where the damping moves by O(0.1) over the swept ranges.
+constexpr double jump_damping = 1e-4;
+inline bool Boundary::jump() const
+{
+    return std::fabs(below) > jump_damping && std::fabs(above) > jump_damping;
+}
 
 // A value of the swept variable where an Eq. (4) phase equals a blade phase:
 // beta_sign(value) = 2 pi j/N + offset (unreduced beta; r = j mod N).

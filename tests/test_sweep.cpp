@@ -138,8 +138,10 @@ TEST(SweepSearch, BoundariesWith20PointsEqualADense2000PointScan)
         roots[k] = 0.5 * (a + b);
     });
     ASSERT_EQ(sw.boundaries.size(), roots.size());
-    for (std::size_t k = 0; k < roots.size(); ++k)
+    for (std::size_t k = 0; k < roots.size(); ++k) {
         EXPECT_NEAR(sw.boundaries[k].value, roots[k], 1e-6) << k;
+        EXPECT_FALSE(sw.boundaries[k].jump()) << k;  // the report form's damping is continuous
+    }
     EXPECT_GE(roots.size(), 7u);
 
     int grid_changes = 0;
@@ -283,4 +285,38 @@ TEST(SweepListing, PkVerdictSplitsConsistentFromReportFormRoots)
         EXPECT_GT(p.least.min_damping, 0.0) << p.value;  // hence no boundary
     }
     EXPECT_TRUE(sw.boundaries.empty());
+}
+
+// Expected: an IPK = 1 sweep whose least damping changes sign by a jump says
+// so. Tuned TP125 (reference_cases/fig09_tp125.nml), NPK = 1, RFREQ 1.87 to
+// 1.89: ND -5's fluttering fixed point ends near 1.88076 (Im p about -0.0004
+// just below, ND -4's +0.0063 just above: the analyse_case runs here, 1e-6
+// either side of the listed value, not the sweep's nodes). Asserted: both
+// runs' least damping exceed jump_damping (1e-4) in size with opposite signs,
+// the boundary is flagged a jump, and the listing says it is not a zero.
+TEST(SweepListing, PkJumpIsNotListedAsAZero)
+{
+    const std::string path = std::string(MF_SOURCE_DIR) + "/reference_cases/fig09_tp125.nml";
+    Case c = read_deck(test_files::slurp(path), path, 1).at(0);
+    c.ipk = 1;
+    c.npk = 1;
+    c.ivec = 0;
+    c.sweep = "RFREQ";
+    c.swfrom = 1.87;
+    c.swto = 1.89;
+    c.nsweep = 2;
+    const CaseResult base = analyse_case(c);
+    const SweepResult sw = sweep(c, base, 2);
+    const auto jump =
+        std::find_if(sw.boundaries.begin(), sw.boundaries.end(),
+                     [](const Boundary& b) { return std::fabs(b.value - 1.88076) < 1e-4; });
+    ASSERT_NE(jump, sw.boundaries.end());
+    const double below = least_damping_at(c, jump->value - 1e-6);
+    const double above = least_damping_at(c, jump->value + 1e-6);
+    EXPECT_LT(below * above, 0.0);
+    EXPECT_GT(std::min(std::fabs(below), std::fabs(above)), jump_damping);
+    EXPECT_TRUE(jump->jump());
+    const std::string listing =
+        studies_listing(c, Studies{false, {}, true, sw, false, {}, nullptr, false, {}});
+    EXPECT_NE(listing.find("A JUMP, NOT A ZERO"), std::string::npos);
 }
