@@ -276,52 +276,60 @@ cplx tuned_pk_p(Case c, double lam, int nd)
 }  // namespace
 
 // Expected: on a branch with several fixed points the least stable is the
-// consistent mode. Eight tuned TP125-cascade blades at RFREQ 1.085, NPK = 0:
-// ND 4's f(lam) = lam0 Re sqrt(1 + p(lam)) - lam, from the report form at
-// each lam (tuned_pk_p, not the p-k code), changes sign three times on [lam0,
-// 1.13] (at 1.1101 just below its phase's resonance crossing at 1.11099, where
-// Im p = -0.045, and at 1.1160 and 1.1233, both stable); the search from the
-// report form reaches 1.1233 (Im p = +0.107: the run said STABLE before the
-// branch was searched). The roots here: a 2e-4 grid (the cusp's root lies
-// 9e-4 below the crossing) and 60 bisections (below 1e-15 in lam). Asserted:
-// the listed least stable mode is ND 4 with the smallest Im p of those roots,
-// to 1e-7 (the program stops at 1e-10 in lam; |dp/dlam| is below 1e3 there).
+// consistent mode. Eight tuned TP125-cascade blades, NPK = 0. At RFREQ 1.085
+// ND 4's f(lam) = lam0 Re sqrt(1 + p(lam)) - lam, from the report form at each
+// lam (tuned_pk_p, not the p-k code), changes sign three times on [1.10, 1.13]
+// (at 1.1101 just below its phase's resonance crossing at 1.11099, where Im p
+// = -0.045, and at 1.1160 and 1.1233, both stable); the search from the report
+// form reaches 1.1233 (Im p = +0.107: the run said STABLE before the branch
+// was searched). At RFREQ 1.12 the fluttering root (Im p about -0.004) lies
+// below lam0, outside the span of lam0, the report-form lam and the search's
+// root (the first range searched said STABLE there too). The roots here: a
+// 2e-4 grid (the cusp's root lies 9e-4 below the crossing at 1.085) and 60
+// bisections (below 1e-15 in lam). Asserted: the listed least stable mode is
+// ND 4 with the smallest Im p of those roots, to 1e-7 (the program stops at
+// 1e-10 in lam; |dp/dlam| is below 1e3 there), and it flutters.
 TEST(PkMethod, LeastStableFixedPointOfABranch)
 {
-    const Case c =
-        read_deck(
-            "T\n&CASE NBLADE = 8, FREF = 1000., SOVERC = 0.8134, STAGGR = 29.75, MACH = 0.795,"
-            " RFREQ = 1.085, ETA = 0.44, AMU = 0.76, IPK = 1, NPK = 0 /\n",
-            "t.nml", 1)
-            .at(0);
-    const double lam0 = c.rfreq;
-    auto f = [&](double lam) { return lam0 * std::sqrt(1.0 + tuned_pk_p(c, lam, 4)).real() - lam; };
-    double least = 1e300;
-    int roots = 0;
-    double a = lam0, fa = f(a);
-    for (double b = lam0 + 2e-4; b <= 1.13; b += 2e-4) {
-        const double fb = f(b);
-        if ((fa > 0.0) != (fb > 0.0)) {
-            double lo = a, hi = b, flo = fa;
-            for (int i = 0; i < 60; ++i) {
-                const double mid = 0.5 * (lo + hi), fm = f(mid);
-                if ((fm > 0.0) == (flo > 0.0)) {
-                    lo = mid;
-                    flo = fm;
-                } else {
-                    hi = mid;
+    for (const char* rfreq : {"1.085", "1.12"}) {
+        const Case c =
+            read_deck(
+                std::string("T\n&CASE NBLADE = 8, FREF = 1000., SOVERC = 0.8134, STAGGR = 29.75,"
+                            " MACH = 0.795, ETA = 0.44, AMU = 0.76, IPK = 1, NPK = 0, RFREQ = ") +
+                    rfreq + " /\n",
+                "t.nml", 1)
+                .at(0);
+        const double lam0 = c.rfreq;
+        auto f = [&](double lam) {
+            return lam0 * std::sqrt(1.0 + tuned_pk_p(c, lam, 4)).real() - lam;
+        };
+        double least = 1e300;
+        int roots = 0;
+        double a = 1.10, fa = f(a);
+        for (double b = a + 2e-4; b <= 1.13; b += 2e-4) {
+            const double fb = f(b);
+            if ((fa > 0.0) != (fb > 0.0)) {
+                double lo = a, hi = b, flo = fa;
+                for (int i = 0; i < 60; ++i) {
+                    const double mid = 0.5 * (lo + hi), fm = f(mid);
+                    if ((fm > 0.0) == (flo > 0.0)) {
+                        lo = mid;
+                        flo = fm;
+                    } else {
+                        hi = mid;
+                    }
                 }
+                least = std::min(least, tuned_pk_p(c, 0.5 * (lo + hi), 4).imag());
+                ++roots;
             }
-            least = std::min(least, tuned_pk_p(c, 0.5 * (lo + hi), 4).imag());
-            ++roots;
+            a = b;
+            fa = fb;
         }
-        a = b;
-        fa = fb;
+        EXPECT_GE(roots, 2) << rfreq;
+        const CaseResult r = analyse_case(c);
+        const FlutterMode& m = r.eigen.modes.front();
+        EXPECT_EQ(m.nd, 4) << rfreq;
+        EXPECT_NEAR(m.p.imag(), least, 1e-7) << rfreq;
+        EXPECT_LT(m.p.imag(), 0.0) << rfreq;
     }
-    EXPECT_EQ(roots, 3);
-    const CaseResult r = analyse_case(c);
-    const FlutterMode& m = r.eigen.modes.front();
-    EXPECT_EQ(m.nd, 4);
-    EXPECT_NEAR(m.p.imag(), least, 1e-7);
-    EXPECT_LT(m.p.imag(), -0.04);
 }
