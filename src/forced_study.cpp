@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <cstdio>
 #include <string>
@@ -16,7 +17,6 @@ namespace mistflut {
 
 namespace {
 
-constexpr double z95 = 1.959963984540054;
 constexpr int max_moves = 300;  // compass-search steps of the worst-case search
 
 // gamma_k = (1 + eps_k)^2 - 1; throws NumericalFailure for 1 + eps_k <= 0.
@@ -114,15 +114,23 @@ std::vector<std::vector<double>> starts(const Case& c, const ForcedMonteCarlo* m
 
 PercentileEstimate percentile_estimate(const std::vector<double>& ascending, double q)
 {
-    const double n = static_cast<double>(ascending.size());
-    const double spread = z95 * std::sqrt(n * q * (1.0 - q));
-    auto rank = [&](double x) {
-        return static_cast<std::size_t>(std::min(n, std::max(1.0, std::ceil(x))));
+    const int n = static_cast<int>(ascending.size());
+    // log P(K = k), K ~ binomial(n, q): the samples below the true percentile
+    auto log_pmf = [&](int k) {
+        return std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) +
+            k * std::log(q) + (n - k) * std::log1p(-q);
     };
+    int r = 0;  // the largest r with P(K <= r - 1) <= tail, 0: none
+    for (double below = 0.0; r < n && below + std::exp(log_pmf(r)) <= percentile_tail; ++r)
+        below += std::exp(log_pmf(r));
+    int s = n + 1;  // the smallest s with P(K >= s) <= tail, n + 1: none
+    for (double above = 0.0; s > 1 && above + std::exp(log_pmf(s - 1)) <= percentile_tail; --s)
+        above += std::exp(log_pmf(s - 1));
     PercentileEstimate p;
     p.q = q;
     p.value = percentile(ascending, q);
-    p.interval = Interval{ascending[rank(n * q - spread) - 1], ascending[rank(n * q + spread) - 1]};
+    const double inf = std::numeric_limits<double>::infinity();
+    p.interval = Interval{r >= 1 ? ascending[r - 1] : -inf, s <= n ? ascending[s - 1] : inf};
     return p;
 }
 

@@ -11,11 +11,14 @@
 
 namespace mistflut {
 
-// Percentile q of ascending values (studies.hpp percentile()) with its 95 %
-// distribution-free interval [x_(r), x_(s)] between order statistics, ranks
-// r = ceil(n q - z sqrt(n q (1 - q))), s = ceil(n q + z sqrt(n q (1 - q)))
-// clamped to 1..n (the normal approximation to the binomial count below the
-// percentile).
+// Percentile q of ascending values (studies.hpp percentile()) with its
+// distribution-free interval [x_(r), x_(s)] of at least 95 % coverage: K, the
+// number of samples below the true percentile, is binomial(n, q), the interval
+// holds it when r <= K <= s - 1, and r - 1 is the largest k with P(K <= k) <=
+// percentile_tail, s the smallest with P(K >= s) <= percentile_tail (each tail
+// at most 2.5 %). When no rank qualifies ((1 - q)^n or q^n above the tail: too
+// few samples) that end is -inf or +inf: the samples bound it on one side only.
+constexpr double percentile_tail = 0.025;
 struct PercentileEstimate {
     double q = 0.0, value = 0.0;
     Interval interval;

@@ -170,11 +170,17 @@ std::string monte_carlo_section(const Case& c, const ForcedMonteCarlo& m)
                        ff(m.mean, 10, 6).c_str(),
                        spread_f(m.stddev, m.samples.size(), 10, 6).c_str(),
                        undefined_note(m.samples.size()).c_str());
-    for (const PercentileEstimate& p : m.percentiles)
-        s += printf_string("    PERCENTILE %2d: %s   95 %% INTERVAL %s TO %s (ORDER STATISTICS)\n",
+    for (const PercentileEstimate& p : m.percentiles) {
+        const bool lo = std::isfinite(p.interval.lower), hi = std::isfinite(p.interval.upper);
+        const std::string range = lo && hi ? ff(p.interval.lower, 10, 6) + " TO " +
+                ff(p.interval.upper, 10, 6) + " (ORDER STATISTICS)"
+            : lo ? "ABOVE " + ff(p.interval.lower, 10, 6) + " (TOO FEW SAMPLES FOR AN UPPER END)"
+            : hi ? "BELOW " + ff(p.interval.upper, 10, 6) + " (TOO FEW SAMPLES FOR A LOWER END)"
+                 : "NONE (TOO FEW SAMPLES FOR EITHER END)";
+        s += printf_string("    PERCENTILE %2d: %s   95 %% INTERVAL %s\n",
                            static_cast<int>(std::lround(100 * p.q)), ff(p.value, 10, 6).c_str(),
-                           ff(p.interval.lower, 10, 6).c_str(),
-                           ff(p.interval.upper, 10, 6).c_str());
+                           range.c_str());
+    }
     const Amplification& big = m.samples[m.largest - 1];
     s += printf_string("    LARGEST %s (SAMPLE %d, BLADE %d AT %s HZ), AF / BOUND = %s\n",
                        ff(big.af, 10, 6).c_str(), m.largest, big.blade,

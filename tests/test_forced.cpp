@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <functional>
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace mistflut;
@@ -323,18 +324,31 @@ TEST(Forced, MonteCarloIdenticalForAnyThreadCountAndRun)
     EXPECT_EQ(forced_tables(c, one), forced_tables(c, two));
 }
 
-// Expected: the percentile interval's ranks by hand for n = 100, q = 0.5:
-// spread 1.96 sqrt(25) = 9.8, ranks ceil(40.2) = 41 and ceil(59.8) = 60, so
-// on x_i = i the interval is [41, 60] and the percentile (definition 7)
-// 50.5. Exact arithmetic, hence equality.
+// Expected: the distribution-free interval's ranks from the binomial law of
+// K, the samples below the true percentile (published values). n = 100, q =
+// 0.5: P(K <= 39) = 0.0176 <= 0.025 < P(K <= 40) = 0.0284, so r = 40, and by
+// symmetry s = 61: on x_i = i the interval is [40, 61] (coverage P(40 <= K
+// <= 60) = 0.965) around the percentile (definition 7) 50.5. n = 10, q =
+// 0.99: P(K <= 8) = 1 - 0.99^10 - 10 0.99^9 0.01 = 0.0043, P(K <= 9) =
+// 0.0956, so r = 9, and P(K >= 10) = 0.99^10 = 0.904: no upper end (+inf).
+// n = 2, q = 0.5: P(K = 0) = P(K = 2) = 0.25, neither end. Exact ranks, hence
+// equality.
 TEST(Forced, PercentileIntervalFromOrderStatistics)
 {
     std::vector<double> x(100);
     for (int i = 0; i < 100; ++i) x[i] = i + 1;
     const PercentileEstimate p = percentile_estimate(x, 0.5);
     EXPECT_EQ(p.value, 50.5);
-    EXPECT_EQ(p.interval.lower, 41.0);
-    EXPECT_EQ(p.interval.upper, 60.0);
+    EXPECT_EQ(p.interval.lower, 40.0);
+    EXPECT_EQ(p.interval.upper, 61.0);
+    x.resize(10);
+    const PercentileEstimate p99 = percentile_estimate(x, 0.99);
+    EXPECT_EQ(p99.interval.lower, 9.0);
+    EXPECT_EQ(p99.interval.upper, std::numeric_limits<double>::infinity());
+    x.resize(2);
+    const PercentileEstimate two = percentile_estimate(x, 0.5);
+    EXPECT_EQ(two.interval.lower, -std::numeric_limits<double>::infinity());
+    EXPECT_EQ(two.interval.upper, std::numeric_limits<double>::infinity());
 }
 
 namespace {
