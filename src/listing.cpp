@@ -151,6 +151,27 @@ static std::string verdict_text(const Case& c, const UnstableCount& n)
                          consistent_split(c, n).c_str());
 }
 
+// The SUMMARY's note when the answer rests on legacy coefficients that are
+// more than kLegacyWarn off the converged ones (the accuracy table's warning).
+static std::string legacy_summary(const Case& c, const CaseResult& r)
+{
+    if (c.iaero != 1 || c.iconv) return "";
+    int off = 0;
+    double worst = 0.0;
+    for (const PhaseResult& ph : r.phases)
+        if (legacy_offset(ph) > kLegacyWarn) {
+            ++off;
+            worst = std::max(worst, legacy_offset(ph));
+        }
+    if (off == 0) return "";
+    return printf_string(
+        "  *** THIS ANSWER RESTS ON LEGACY COEFFICIENTS (NCOLL = %d) MORE THAN %s OFF THE\n"
+        "      CONVERGED ONES AT %d OF %d PHASES (LARGEST %s): ICONV = 1 GIVES THE CONVERGED "
+        "ANSWER\n",
+        c.ncoll, fortran_e(kLegacyWarn, 8, 1).c_str(), off, static_cast<int>(r.phases.size()),
+        fortran_e(worst, 9, 2).c_str());
+}
+
 static std::string summary(const Case& c, const CaseResult& r)
 {
     std::string s = heading("SUMMARY");
@@ -179,7 +200,7 @@ static std::string summary(const Case& c, const CaseResult& r)
     }
     // A swept case's verdict needs the sweep: studies_listing prints it.
     if (c.sweep.empty()) s += verdict_text(c, unstable_count(r)) + "\n" + pk_verdict_caveat(c);
-    return s;
+    return s + legacy_summary(c, r);
 }
 
 std::string case_listing(const Case& c, const CaseResult& r)

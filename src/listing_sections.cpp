@@ -135,6 +135,13 @@ std::string blade_table(const Case& c)
 // difference to the converged coefficients; a warning names the phases more than
 // kLegacyWarn off (by the indicator where the converged solution failed). Nothing when no
 // phase needed (or was asked for) the converged solution.
+double legacy_offset(const PhaseResult& ph)
+{
+    // without a converged solution (it failed) the indicator is the estimate
+    return ph.smith.legacy_difference >= 0.0 ? ph.smith.legacy_difference
+                                             : ph.smith.legacy_indicator;
+}
+
 static std::string legacy_accuracy(const Case& c, const CaseResult& r)
 {
     bool any = false;
@@ -152,8 +159,7 @@ static std::string legacy_accuracy(const Case& c, const CaseResult& r)
                            fortran_f(ph.beta * deg_per_rad, 9, 4).c_str(),
                            fortran_e(ph.smith.legacy_indicator, 11, 2).c_str(),
                            d >= 0.0 ? fortran_e(d, 11, 2).c_str() : "  NOT COMPUTED");
-        // without a converged solution (it failed) the indicator is the estimate
-        if (!((d >= 0.0 ? d : ph.smith.legacy_indicator) > kLegacyWarn)) continue;
+        if (!(legacy_offset(ph) > kLegacyWarn)) continue;
         if (line.size() > 100) {  // the phase list wraps within the 132-column page
             off += line + "\n";
             line.clear();

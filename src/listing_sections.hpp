@@ -14,6 +14,11 @@ namespace listing_detail {
 
 constexpr int page_width = 132;
 
+// How far a phase's legacy coefficients are off the converged ones (the
+// difference to the converged solution, else its cheap indicator); the
+// listing warns above kLegacyWarn.
+double legacy_offset(const PhaseResult& ph);
+
 // printf into a string (at most 511 characters).
 std::string printf_string(const char* format, ...);
 

@@ -166,6 +166,34 @@ TEST(Driver, ThreadCountDoesNotChangeAnyOutput)
     }
 }
 
+// Expected: a SUMMARY resting on legacy coefficients more than kLegacyWarn
+// (1e-2) off the converged ones says so, with the count of such phases and
+// the largest offset taken here from the phases themselves (the accuracy
+// table's legacy_difference, computed beside the legacy solution wherever the
+// cheap indicator fires); the converged run (ICONV = 1) has no such note. The
+// TP125 deck: its phase next to the resonance is 1.73e-2 off.
+TEST(Listing, SummarySaysWhenLegacyCoefficientsAreOff)
+{
+    const std::string path = std::string(MF_SOURCE_DIR) + "/reference_cases/fig09_tp125.nml";
+    Case c = read_deck(slurp(path), path, 1).at(0);
+    ASSERT_EQ(c.iconv, 0);
+    const CaseResult r = analyse_case(c);
+    int off = 0;
+    for (const PhaseResult& ph : r.phases)
+        off += (ph.smith.legacy_difference >= 0.0 ? ph.smith.legacy_difference
+                                                  : ph.smith.legacy_indicator) > kLegacyWarn;
+    ASSERT_GT(off, 0);
+    const std::string text = case_listing(c, r);
+    const std::string summary = text.substr(text.find(" SUMMARY\n"));
+    EXPECT_NE(summary.find("THIS ANSWER RESTS ON LEGACY COEFFICIENTS (NCOLL = 5)"),
+              std::string::npos);
+    EXPECT_NE(summary.find("AT " + std::to_string(off) + " OF 38 PHASES"), std::string::npos)
+        << summary;
+    c.iconv = 1;
+    const std::string converged = case_listing(c, analyse_case(c));
+    EXPECT_EQ(converged.find("RESTS ON LEGACY"), std::string::npos);
+}
+
 // Expected: the three aerodynamic paths feed one eigenproblem, so the same
 // coefficients give the same eigenvalues: IAERO = 1 (Smith, fig09's TP125
 // deck), IAERO = 3 with Smith's LE coefficients supplied (Eq. 13 applied by
