@@ -146,6 +146,16 @@ std::string deck_section(const Case& c, const ForcedResult& r)
                            ff(blade_phase_deg(r.rotor, k, p.omega), 10, 3).c_str(),
                            ff(p.amp / tuned, 10, 6).c_str());
     }
+    int at_end = 0;  // blades whose largest amplitude is at a band end: no resonance peak there
+    for (const BladePeak& p : r.peaks)
+        at_end += std::fabs(p.omega - r.band.lo) <= 1e-12 * r.band.lo ||
+            std::fabs(p.omega - r.band.hi) <= 1e-12 * r.band.hi;
+    if (at_end > 0)
+        s += printf_string(
+            "  *** %d OF %d BLADES' LARGEST AMPLITUDE IS AT AN END OF THE BAND, NOT AT A RESONANCE"
+            " PEAK:\n      THEIR PEAK MAY LIE OUTSIDE IT (WIDEN FRFROM, FRTO); AF BELOW IS THEN"
+            " A LOWER BOUND\n",
+            at_end, c.nblade);
     s += printf_string("  TUNED (EVERY BLADE THE REFERENCE BLADE, %s): PEAK %s AT %s HZ\n",
                        r.tuned.travelling_wave ? "THE EXCITED TRAVELLING WAVE" : "WHOLE ROTOR",
                        fe(tuned, 14, 6).c_str(), ff(r.tuned.peak.omega * c.fref_hz, 14, 6).c_str());

@@ -598,3 +598,33 @@ TEST(ForcedPk, PanelsNextToACrossingReachTheTolerance)
     EXPECT_TRUE(l.converged);
     EXPECT_LE(l.bound, held_speed_tolerance);
 }
+
+// (11) A band holding no resonance peak says so: (9)'s rotor over 1040-1050
+// Hz, above its peaks near 1025 Hz. Every blade's amplitude falls into the
+// band from its lower end (|y_k| at 1040 Hz above that at 1040.1 Hz, the
+// deck's own response evaluated here), so its largest in the band is that end
+// and the listing must flag all six; (9)'s band 1018-1032 Hz, which holds the
+// peaks, has no such note.
+TEST(ForcedPk, BandWithoutAPeakIsFlagged)
+{
+    Case c = torsion_case(" FRFROM = 1040., FRTO = 1050.,");
+    c.eta = 0.53;
+    c.eo = 3;
+    std::fill(c.dpi.begin(), c.dpi.end(), 0.0);
+    for (double& g : c.gamma) g *= 0.25;
+    const ForcedStudy st = forced_study(c, report_base(c), 1);
+    const double lo = 1040.0 / c.fref_hz, in = 1040.1 / c.fref_hz;
+    for (int k = 0; k < c.nblade; ++k)
+        EXPECT_GT(blade_amplitude(st.deck.rotor, k, lo), blade_amplitude(st.deck.rotor, k, in))
+            << "blade " << k + 1;
+    const std::string s = forced_listing(c, st, nullptr);
+    EXPECT_NE(s.find("*** 6 OF 6 BLADES' LARGEST AMPLITUDE IS AT AN END OF THE BAND"),
+              std::string::npos)
+        << s;
+    Case inside = c;
+    inside.frfrom_hz = 1018.0;
+    inside.frto_hz = 1032.0;
+    const std::string t =
+        forced_listing(inside, forced_study(inside, report_base(inside), 1), nullptr);
+    EXPECT_EQ(t.find("AT AN END OF THE BAND"), std::string::npos);
+}
