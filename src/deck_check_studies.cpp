@@ -44,6 +44,11 @@ void Builder::check_sweep()
                          " is outside the range of the swept variable " + sweep + "; allowed " +
                          sweep_allowed_text(sweep));
     }
+    if (has("SWFROM") && has("SWTO") && number(value("SWFROM")) == number(value("SWTO")))
+        bad_.add(value("SWTO").pos,
+                 "SWTO = " + real_text(number(value("SWTO"))) +
+                     " equals SWFROM: a sweep needs a range; allowed SWTO "
+                     "different from SWFROM");
     if (!iaero_ || !nmc_) return;
     const bool strips = iblade_ && *iblade_ == 3;
     if (strips && sweep == "ETA") return;  // check_strip_model says why
