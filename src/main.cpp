@@ -11,6 +11,7 @@
 #include <boost/program_options.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <utility>
@@ -64,6 +65,21 @@ std::string check_options(const po::variables_map& vm, const RunOptions& run)
                 "', which reads as an option; allowed a file or directory name (one "
                 "beginning with '-' as ./" +
                 path + ")";
+    }
+    // the listing is a file, --csv and --plot directories: one path cannot be both
+    for (const auto& [name, shown] : {paths[1], paths[2]}) {
+        if (!vm.count("listing") || !vm.count(name)) continue;
+        std::error_code e1, e2;
+        const std::string listing = vm["listing"].as<std::string>(),
+                          other = vm[name].as<std::string>();
+        const std::filesystem::path a = std::filesystem::weakly_canonical(listing, e1),
+                                    b = std::filesystem::weakly_canonical(other, e2);
+        if (e1 || e2 ? listing == other : a == b)
+            return std::string("mistflut: error: -o (--listing) and ") + shown +
+                " name the same path '" + listing +
+                "'; allowed different paths (the listing is a "
+                "file, " +
+                shown + " a directory)";
     }
     if (vm.count("ncoll") && !ncoll_allowed(run.ncoll))
         return "mistflut: error: --ncoll " + std::to_string(run.ncoll) +

@@ -435,6 +435,11 @@ options)
     [ ! -e ./--csv ] || bad "a file named --csv was written"
     run 2 --plot --csv x good.deck
     stderr_is "mistflut: error: --plot is given '--csv', which reads as an option; allowed a file or directory name (one beginning with '-' as ./--csv)"
+    # The listing and the CSV directory on one path: refused before anything is
+    # made (it used to create the directory, then call the listing one).
+    run 2 -o same.out --csv same.out good.deck
+    stderr_is "mistflut: error: -o (--listing) and --csv name the same path 'same.out'; allowed different paths (the listing is a file, --csv a directory)"
+    [ ! -e same.out ] || bad "same.out was made"
     run 2 -o a.lst --listing b.lst good.deck
     stderr_is "mistflut: error: option '-o' or '--listing' cannot be specified more than once
 (mistflut --help lists the options)"
