@@ -11,6 +11,7 @@
 
 #include "failure.hpp"
 #include "listing_sections.hpp"
+#include "pk.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -136,7 +137,7 @@ std::string listing_banner(const std::string& version, const std::vector<Case>& 
 // consistent one. Empty otherwise.
 static std::string consistent_split(const Case& c, const UnstableCount& n)
 {
-    if (c.ipk != 1 || c.npk == 0) return "";
+    if (c.ipk != 1 || pk_follows_every_mode(c)) return "";
     return printf_string(": %d OF %d CONSISTENT, %d OF %d AT THE REPORT FORM",
                          n.consistent_unstable, n.consistent, n.unstable - n.consistent_unstable,
                          n.modes - n.consistent);
@@ -275,7 +276,7 @@ static std::string sweep_section(const Case& c, const SweepResult& sw)
 {
     std::string s = heading("SWEEP OF " + c.sweep);
     if (c.nmc > 0) s += "  LEAST DAMPING IS THE MONTE CARLO MEAN AT EACH POINT\n";
-    if (c.ipk == 1 && c.npk > 0)
+    if (c.ipk == 1 && !pk_follows_every_mode(c))
         s += printf_string(
             "  MIN IM P AT EACH POINT: THE LEAST STABLE OF ITS NPK = %d FREQUENCY-CONSISTENT"
             " MODES (REPORT-FORM ROOTS NOT COUNTED)\n",
@@ -309,9 +310,10 @@ static std::string sweep_section(const Case& c, const SweepResult& sw)
                     " BRACKET\n      (THE LEAST STABLE FIXED POINT ENDS OR ANOTHER MODE TAKES"
                     " OVER THERE%s)\n",
                     fortran_f(b.below, 10, 6).c_str(), fortran_f(b.above, 10, 6).c_str(),
-                    c.npk > 0 ? "; NPK > 0 MAY NOT FOLLOW A MODE THAT FLUTTERS BEYOND IT:"
-                                " NPK = 0 FOLLOWS EVERY MODE"
-                              : "");
+                    c.ipk == 1 && !pk_follows_every_mode(c)
+                        ? "; NPK > 0 MAY NOT FOLLOW A MODE THAT FLUTTERS BEYOND IT:"
+                          " NPK = 0 FOLLOWS EVERY MODE"
+                        : "");
         }
     }
     return s;

@@ -5,6 +5,7 @@
 #include "listing.hpp"
 #include "listing_sections.hpp"
 #include "listing_strips.hpp"
+#include "pk.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -116,13 +117,13 @@ std::string pk_columns(const Case& c, const FlutterMode& m)
 std::string pk_note(const Case& c)
 {
     if (c.ipk != 1) return "";
-    const std::string which = c.npk == 0 ? "EVERY MODE"
-                                         : "THE " + std::to_string(c.npk) +
+    const std::string which = pk_follows_every_mode(c) ? "EVERY MODE"
+                                                       : "THE " + std::to_string(c.npk) +
             " LEAST STABLE OF A SCREEN OF EVERY MODE (A TUNED ROW: AND OF THE\n  REPORT FORM)";
     const std::string s = "  IPK = 1: " + which +
         " MADE FREQUENCY-CONSISTENT (FLOW SPEED HELD,\n"
         "  COEFFICIENTS AT RFREQ MODE = RFREQ RE SQRT(1+P))";
-    if (c.npk == 0) return s + ".\n";
+    if (pk_follows_every_mode(c)) return s + ".\n";
     return s +
         "; - : REPORT FORM, WHOSE STATE IS NOT\n"
         "  A P-K ANSWER (THE MODE WAS NOT FOLLOWED; IT MAY SETTLE MORE OR LESS STABLE).\n";
@@ -130,7 +131,7 @@ std::string pk_note(const Case& c)
 
 std::string pk_verdict_caveat(const Case& c)
 {
-    if (c.ipk != 1 || c.npk == 0) return "";
+    if (c.ipk != 1 || pk_follows_every_mode(c)) return "";
     return "  (IPK = 1, NPK = " + std::to_string(c.npk) +
         ": EVERY MODE WAS SCREENED BY A LOOSE P-K ITERATION (LAM TO 1E-3) AND ONLY THE\n"
         "   SCREEN'S " +

@@ -519,6 +519,12 @@ PkScreen screen_modes(const Case& c, const std::vector<double>& support,
 // form's order) and the NPK first of that
 // ranking are followed from the report form, as NPK = 0 follows them (so each
 // settles where NPK = 0's does).
+bool pk_follows_every_mode(const Case& c)
+{
+    const int dof = c.iblade == 2 ? 2 : c.iblade == 3 ? c.nmode : 1;
+    return c.npk == 0 || c.npk >= c.nblade * dof;
+}
+
 void make_frequency_consistent(const Case& c, const std::vector<double>& support, CaseResult& r,
                                double damping_frequency_ratio)
 {
@@ -529,7 +535,7 @@ void make_frequency_consistent(const Case& c, const std::vector<double>& support
     ScreenCoefficients guide;
     if (c.iblade != 3 && r.phases.size() == static_cast<std::size_t>(c.nblade))
         guide = screen_coefficients(c, modes, r.phases);
-    if (c.npk > 0 && static_cast<std::size_t>(c.npk) < n) {
+    if (!pk_follows_every_mode(c) && static_cast<std::size_t>(c.npk) < n) {
         const PkScreen screen = screen_modes(c, support, modes, r.phases, damping_frequency_ratio,
                                              pk_screen_width, true, &guide);
         std::stable_sort(follow.begin(), follow.end(), [&](std::size_t a, std::size_t b) {

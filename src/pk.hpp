@@ -95,6 +95,10 @@ PkScreen screen_modes(const Case& c, const std::vector<double>& support,
                       double damping_frequency_ratio = 1.0, double width = pk_screen_width,
                       bool interpolate = true, const ScreenCoefficients* given = nullptr);
 
+// NPK = 0, or NPK at least the case's number of modes (NBLADE times the
+// blade's degrees of freedom): every mode is followed, no screen.
+bool pk_follows_every_mode(const Case& c);
+
 // Makes NPK modes of r.eigen (the report form) frequency-consistent
 // (pk_iterations, rfreq_mode set): NPK = 0 every mode; else the NPK least
 // stable of the screen (screen_modes: each mode's damping near its own

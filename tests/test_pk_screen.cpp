@@ -6,6 +6,7 @@
 #include "analysis.hpp"
 #include "deck.hpp"
 #include "forced_pk.hpp"
+#include "listing.hpp"
 #include "pk.hpp"
 #include "pk_test_cases.hpp"
 
@@ -332,4 +333,26 @@ TEST(PkMethod, LeastStableFixedPointOfABranch)
         EXPECT_NEAR(m.p.imag(), least, 1e-7) << rfreq;
         EXPECT_LT(m.p.imag(), 0.0) << rfreq;
     }
+}
+
+// Expected: NPK at least the number of modes follows every mode, as NPK = 0
+// (eight tuned blades, IBLADE = 1: 8 modes; NPK = 100), and the listing says
+// EVERY MODE, not "THE 100 LEAST STABLE"; equal results (the same
+// computation), hence equality.
+TEST(PkMethod, NpkAboveTheModesFollowsEveryMode)
+{
+    const std::string deck =
+        "T\n&CASE NBLADE = 8, FREF = 1000., SOVERC = 0.8134, STAGGR = 29.75, MACH = 0.795,"
+        " RFREQ = 1.2, ETA = 0.44, AMU = 0.76, IPK = 1, NPK = ";
+    const Case all = read_deck(deck + "0 /\n", "t.nml", 1).at(0);
+    const Case many = read_deck(deck + "100 /\n", "t.nml", 1).at(0);
+    const CaseResult r0 = analyse_case(all), r1 = analyse_case(many);
+    ASSERT_EQ(r0.eigen.modes.size(), r1.eigen.modes.size());
+    for (std::size_t j = 0; j < r0.eigen.modes.size(); ++j) {
+        EXPECT_EQ(r0.eigen.modes[j].p, r1.eigen.modes[j].p) << j;
+        EXPECT_GT(r1.eigen.modes[j].pk_iterations, 0) << j;
+    }
+    const std::string listing = case_listing(many, r1);
+    EXPECT_NE(listing.find("IPK = 1: EVERY MODE MADE FREQUENCY-CONSISTENT"), std::string::npos);
+    EXPECT_EQ(listing.find("THE 100 LEAST STABLE"), std::string::npos);
 }
