@@ -247,6 +247,7 @@ Case namelist_case(const std::vector<std::string>& lines, std::size_t start,
 // The errors of one deck so far, in deck order, at most max_deck_errors.
 struct DeckReport {
     std::vector<nml::Error> errors;
+    std::vector<nml::Warning> warnings;  // of the cases with errors (DeckErrors)
     bool cut = false;
     void add(const std::vector<nml::Error>& more)
     {
@@ -334,6 +335,7 @@ std::vector<Case> read_deck(const std::string& text, const std::string& file, in
             }
         } catch (const DeckErrors& e) {
             report.add(e.errors);
+            report.warnings.insert(report.warnings.end(), e.warnings.begin(), e.warnings.end());
         } catch (const nml::Error& e) {
             report.add({e});
             break;
@@ -346,7 +348,7 @@ std::vector<Case> read_deck(const std::string& text, const std::string& file, in
         report.add({nml::Error({file, 1, 0},
                                "the deck holds no case; allowed one or more cases, "
                                "each a title card and &CASE ... / or the card form")});
-    if (!report.errors.empty()) throw DeckErrors(report.errors, report.cut);
+    if (!report.errors.empty()) throw DeckErrors(report.errors, report.cut, report.warnings);
     return cases;
 }
 

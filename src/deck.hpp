@@ -145,10 +145,14 @@ struct DeckOptions {
 // one "FILE:LINE:COL: error: ..." line per error, joined by newlines.
 class DeckErrors : public nml::Error {
 public:
-    DeckErrors(std::vector<nml::Error> all, bool cut);
+    // The errors and the warnings of the cards they were found with (which
+    // may say why: a blank inside a number), printed in deck order, an error
+    // repeated at one position once.
+    DeckErrors(std::vector<nml::Error> all, bool cut, std::vector<nml::Warning> notes = {});
     const char* what() const noexcept override { return text_.c_str(); }
     std::vector<nml::Error> errors;
     bool cut = false;
+    std::vector<nml::Warning> warnings;
 
 private:
     std::string text_;

@@ -13,6 +13,7 @@
 #include "cards.hpp"
 #include "deck_card_reader.hpp"
 
+#include <algorithm>
 #include <map>
 #include <utility>
 
@@ -349,9 +350,14 @@ Case card_case(const std::vector<std::string>& lines, std::size_t control, const
     *next = rd.next();
     if (options.strict)
         for (const nml::Warning& w : rd.warnings()) in.errors.emplace_back(w.pos, w.message);
+    std::vector<nml::Warning> warnings;
+    if (!options.strict) warnings = rd.warnings();
+    std::stable_sort(warnings.begin(), warnings.end(), [](const auto& a, const auto& b) {
+        return a.pos.line != b.pos.line ? a.pos.line < b.pos.line : a.pos.col < b.pos.col;
+    });
     try {
         Case c = build_case(in);
-        if (!options.strict) c.warnings = rd.warnings();
+        c.warnings = warnings;
         return c;
     } catch (const DeckErrors& e) {
         std::vector<nml::Error> out;
@@ -360,7 +366,7 @@ Case card_case(const std::vector<std::string>& lines, std::size_t control, const
             const bool own = x.message.rfind("case " + std::to_string(number) + " (", 0) == 0;
             out.push_back(own ? x : rd.on_card(x));
         }
-        throw DeckErrors(out, false);
+        throw DeckErrors(out, false, warnings);  // a warning may say why (a blank in a number)
     }
 }
 

@@ -497,12 +497,34 @@ bool ncoll_allowed(long long n)
     return in_range(static_cast<double>(n), find_deck_variable("NCOLL")->range);
 }
 
-DeckErrors::DeckErrors(std::vector<nml::Error> all, bool was_cut)
+DeckErrors::DeckErrors(std::vector<nml::Error> all, bool was_cut, std::vector<nml::Warning> notes)
     : nml::Error(all.empty() ? nml::Error({}, "no error") : all.front()),
-      errors(std::move(all)),
-      cut(was_cut)
+      cut(was_cut),
+      warnings(std::move(notes))
 {
-    for (const nml::Error& e : errors) text_ += (text_.empty() ? "" : "\n") + std::string(e.what());
+    for (nml::Error& e : all) {  // an error found twice at one position (a strict warning) once
+        const bool seen = std::any_of(errors.begin(), errors.end(), [&](const nml::Error& x) {
+            return x.pos.line == e.pos.line && x.pos.col == e.pos.col && x.message == e.message;
+        });
+        if (!seen) errors.push_back(std::move(e));
+    }
+    auto before = [](const nml::Pos& a, const nml::Pos& b) {
+        return a.line != b.line ? a.line < b.line : a.col < b.col;
+    };
+    std::stable_sort(errors.begin(), errors.end(), [&](const nml::Error& a, const nml::Error& b) {
+        return before(a.pos, b.pos);
+    });
+    std::stable_sort(
+        warnings.begin(), warnings.end(),
+        [&](const nml::Warning& a, const nml::Warning& b) { return before(a.pos, b.pos); });
+    std::size_t w = 0;
+    auto line = [&](const std::string& t) { text_ += (text_.empty() ? "" : "\n") + t; };
+    for (const nml::Error& e : errors) {
+        for (; w < warnings.size() && !before(e.pos, warnings[w].pos); ++w)
+            line(warnings[w].text());
+        line(e.what());
+    }
+    for (; w < warnings.size(); ++w) line(warnings[w].text());
     if (cut)
         text_ += "\n" + errors.back().pos.file + ": error: stopped after " +
             std::to_string(errors.size()) + " errors; correct these and read the deck again";

@@ -119,6 +119,8 @@ mf_test(test_strips_supplied mf_run)
 mf_test(test_forced_strips mf_run)
 # The held-speed (IPK = 1) forced response.
 mf_test(test_forced_pk mf_run)
+mf_test(test_forced_pk_bands mf_run)
+mf_test(test_progress mf_run)
 
 # No reference to a missing document (label docs): every .md path
 # and every path into the shared directory beside the repository cited by a

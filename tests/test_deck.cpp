@@ -481,6 +481,40 @@ TEST(Deck, CardWarningsAndStrict)
     EXPECT_TRUE(one("N\n&CASE NBLADE=2, IAERO=0, FREF=50. /\n").warnings.empty());
 }
 
+// Expected: a card whose bad value a warning explains keeps that warning with
+// its error, in deck order (a new user saw only "MACH = 795 is out of range"
+// for '0 795'); with --strict the warning is an error and the range error is
+// listed once, not twice; the warnings of a good card come in column order
+// (the blank at column 61 before the text after the last field).
+TEST(Deck, WarningsExplainTheirErrorsInDeckOrder)
+{
+    const std::string bad = "W\n" + i5(2) + i5(0) + "\n" + blank(20) + f("0 795") + blank(30) +
+        f("50.") + "\n\n\n";
+    const std::string warn =
+        "t.deck:3:21: warning: case 1 ('W'), cascade card: blank inside the number '0 795' in "
+        "columns 21-30, read as '0795' (blanks ignored); allowed a number without blanks";
+    try {
+        read_deck(bad, "t.deck", 1);
+        ADD_FAILURE() << "the deck read";
+    } catch (const nml::Error& e) {
+        const std::string text = e.what();
+        EXPECT_EQ(text.find(warn + "\nt.deck:3:21: error: "), 0u) << text;
+    }
+    mistflut::DeckOptions strict;
+    strict.strict = true;
+    try {
+        read_deck(bad, "t.deck", 1, strict);
+        ADD_FAILURE() << "--strict read the deck";
+    } catch (const mistflut::DeckErrors& e) {
+        EXPECT_EQ(e.errors.size(), 2u) << e.what();  // the blank, then the range, once each
+    }
+    const std::string two = "W\n" + i5(2) + i5(0) + "\n" + blank(60) + f("5 0.") + " x\n\n\n";
+    const Case c = one(two);
+    ASSERT_EQ(c.warnings.size(), 2u);
+    EXPECT_EQ(c.warnings[0].pos.col, 61);
+    EXPECT_EQ(c.warnings[1].pos.col, 72);
+}
+
 // Expected: a card has 80 columns, so text past column 80 of a title card is
 // not part of the title: the title is columns 1-80, and the rest is a warning
 // at column 81 naming the columns cut (81-85 here: 85 characters); with

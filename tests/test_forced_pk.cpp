@@ -10,6 +10,7 @@
 #include "listing_forced.hpp"
 #include "monte_carlo_test_util.hpp"
 #include "strips.hpp"
+#include "forced_pk_test_cases.hpp"
 #include "tp125_deck.hpp"
 
 #include <gtest/gtest.h>
@@ -22,25 +23,6 @@
 using namespace mistflut;
 
 namespace {
-
-Case one_case(const std::string& text)
-{
-    const std::vector<Case> cases = read_deck(text, "test.nml", 1);
-    EXPECT_EQ(cases.size(), 1u);
-    return cases.at(0);
-}
-
-// Six mistuned torsion blades, IPK = 1, forced by engine order 2.
-Case torsion_case(const std::string& extra = "")
-{
-    std::ostringstream g;
-    g.precision(17);
-    for (int k = 1; k <= 6; ++k)
-        g << " GAMMA(" << k << ") = " << 0.03 * std::sin(2.1 * k) << ", DPI(" << k
-          << ") = " << 0.004 + 0.0003 * k << ",";
-    return one_case("PK\n&CASE NBLADE = 6, FREF = 1000.," + std::string(tp125_deck::cascade) +
-                    g.str() + " IPK = 1, IFORCE = 1, EO = 2, FEXCA = (0.8,0.3)," + extra + " /\n");
-}
 
 // The load circulant (mu/lam0^2) E C E^-1 at Omega from Smith's coefficients
 // computed here at lam = Omega lam0 (h[m] = (1/N) sum_r C_M,r exp(i m beta_r)).
@@ -117,16 +99,6 @@ double inverse_norm(int n, const std::vector<cplx>& h)
     std::vector<cplx> eye(static_cast<std::size_t>(n) * n, cplx(0.0, 0.0));
     for (int k = 0; k < n; ++k) eye[k * n + k] = 1.0;
     return frobenius(solve(n, h, eye, n));
-}
-
-// The report form's analysis of a case (its phases at RFREQ, its support):
-// what the forced response takes from the flutter run; the p-k modes of a
-// nearly tuned six-blade row at this cascade need not settle (a phase at a
-// resonance crossing), and the forced response does not use them.
-CaseResult report_base(Case c)
-{
-    c.ipk = 0;
-    return analyse_case(c);
 }
 
 }  // namespace
@@ -576,55 +548,4 @@ TEST(ForcedPk, ListingSaysWhenThePeakIsOnANearlyNeutralMode)
     EXPECT_NE(s.find("THE LARGEST PEAK IS ON A NEARLY NEUTRAL CONSISTENT MODE"), std::string::npos)
         << s;
     EXPECT_EQ(s.find("FLUTTERS"), std::string::npos) << s;
-}
-
-// (10) Panels next to a resonance crossing reach the tolerance: (9)'s rotor over
-// the band of the forced_held_speed listing, Omega 0.9342278 to 1.0587085 (FREF
-// 1000 Hz), which holds the crossing at 1034.439 Hz. Expected: every panel's
-// bound at most held_speed_tolerance (1e-6), the converged flag set. The series
-// of a function analytic in each panel's s reaches it; it stopped at 64
-// intervals with 1.08e-3 while Smith's routine returned the resonance limit
-// within 1e-6 rad of Eq. (4), a jump of a sqrt|d| that the finest nodes next
-// to the crossing straddled (docs/theory.md §4.12).
-TEST(ForcedPk, PanelsNextToACrossingReachTheTolerance)
-{
-    Case c = torsion_case();
-    c.eta = 0.53;
-    c.eo = 3;
-    std::fill(c.dpi.begin(), c.dpi.end(), 0.0);
-    for (double& g : c.gamma) g *= 0.25;
-    const FrequencyLoads l = interpolate_loads(c, 0.9342278, 1.0587085);
-    EXPECT_FALSE(l.crossings.empty());
-    EXPECT_TRUE(l.converged);
-    EXPECT_LE(l.bound, held_speed_tolerance);
-}
-
-// (11) A band holding no resonance peak says so: (9)'s rotor over 1040-1050
-// Hz, above its peaks near 1025 Hz. Every blade's amplitude falls into the
-// band from its lower end (|y_k| at 1040 Hz above that at 1040.1 Hz, the
-// deck's own response evaluated here), so its largest in the band is that end
-// and the listing must flag all six; (9)'s band 1018-1032 Hz, which holds the
-// peaks, has no such note.
-TEST(ForcedPk, BandWithoutAPeakIsFlagged)
-{
-    Case c = torsion_case(" FRFROM = 1040., FRTO = 1050.,");
-    c.eta = 0.53;
-    c.eo = 3;
-    std::fill(c.dpi.begin(), c.dpi.end(), 0.0);
-    for (double& g : c.gamma) g *= 0.25;
-    const ForcedStudy st = forced_study(c, report_base(c), 1);
-    const double lo = 1040.0 / c.fref_hz, in = 1040.1 / c.fref_hz;
-    for (int k = 0; k < c.nblade; ++k)
-        EXPECT_GT(blade_amplitude(st.deck.rotor, k, lo), blade_amplitude(st.deck.rotor, k, in))
-            << "blade " << k + 1;
-    const std::string s = forced_listing(c, st, nullptr);
-    EXPECT_NE(s.find("*** 6 OF 6 BLADES' LARGEST AMPLITUDE IS AT AN END OF THE BAND"),
-              std::string::npos)
-        << s;
-    Case inside = c;
-    inside.frfrom_hz = 1018.0;
-    inside.frto_hz = 1032.0;
-    const std::string t =
-        forced_listing(inside, forced_study(inside, report_base(inside), 1), nullptr);
-    EXPECT_EQ(t.find("AT AN END OF THE BAND"), std::string::npos);
 }
