@@ -195,6 +195,7 @@ void Reader::read_assignment()
     c_.next();
     Variable& var = variable(spec);
     var.pos = name_pos;
+    if (spec->dims.empty()) var.scalar_names.push_back(name_pos);
     const std::size_t count = read_values(var, targets, designator);
     if (whole && !spec->dims.empty()) var.lists.push_back({name_pos, count});
 }

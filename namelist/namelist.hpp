@@ -81,7 +81,8 @@ struct Variable {
     // Column-major elements; an element never assigned (or assigned a null
     // value) is std::nullopt and keeps the caller's default.
     std::vector<std::optional<Value>> elem;
-    Pos pos;  // position of the name's last assignment
+    Pos pos;                        // position of the name's last assignment
+    std::vector<Pos> scalar_names;  // a scalar's every assignment (its name), in order
     // Each assignment of the whole array without a subscript (`A = 1, 2, 3`):
     // where its name is and how many values (null values included) it gave.
     struct List {

@@ -194,9 +194,32 @@ nml::GroupSpec case_group(int asup_dim, int nblade_dim, long long nblade)
 
 // Reads one NAMELIST case whose group starts at lines[start]. *next is set
 // once the group was read (a DeckErrors then leaves the deck readable).
+// A scalar assigned more than once: NAMELIST takes the last; the reader doubts
+// it (a value left from an edit), at the last assignment.
+std::vector<nml::Warning> repeated_scalars(const nml::Group& group)
+{
+    std::vector<nml::Warning> out;
+    for (const nml::Variable& var : group.vars) {
+        if (var.scalar_names.size() < 2) continue;
+        std::string lines;
+        for (std::size_t k = 0; k < var.scalar_names.size(); ++k)
+            lines += (k == 0                                 ? ""
+                          : k + 1 == var.scalar_names.size() ? " and "
+                                                             : ", ") +
+                std::to_string(var.scalar_names[k].line) + ":" +
+                std::to_string(var.scalar_names[k].col);
+        out.push_back({var.scalar_names.back(),
+                       var.spec->name + " is given " + std::to_string(var.scalar_names.size()) +
+                           " times (" + lines +
+                           "): the last value is taken; allowed each "
+                           "variable once"});
+    }
+    return out;
+}
+
 Case namelist_case(const std::vector<std::string>& lines, std::size_t start,
                    const std::string& file, int number, const std::string& title, const Pos& where,
-                   std::size_t* next)
+                   const DeckOptions& options, std::size_t* next)
 {
     const Prescan ps = prescan_group(lines, start, file);
     int dim = max_namelist_asup_blades;
@@ -241,7 +264,18 @@ Case namelist_case(const std::vector<std::string>& lines, std::size_t start,
     in.title = title;
     in.where = where;
     in.missing_at = group.end;
-    return build_case(in);
+    std::vector<nml::Warning> warnings = repeated_scalars(group);
+    if (options.strict) {
+        for (const nml::Warning& w : warnings) in.errors.emplace_back(w.pos, w.message);
+        warnings.clear();
+    }
+    try {
+        Case c = build_case(in);
+        c.warnings = warnings;
+        return c;
+    } catch (const DeckErrors& e) {
+        throw DeckErrors(e.errors, e.cut, warnings);
+    }
 }
 
 // The errors of one deck so far, in deck order, at most max_deck_errors.
@@ -295,7 +329,7 @@ Case read_case(const std::vector<std::string>& lines, std::size_t i, const std::
                              lines[j].substr(b, e - b) +
                              " is not &CASE; allowed &CASE ... / or $CASE ... $END");
     }
-    return namelist_case(lines, j, file, number, title, where, next);
+    return namelist_case(lines, j, file, number, title, where, options, next);
 }
 
 }  // namespace

@@ -515,6 +515,35 @@ TEST(Deck, WarningsExplainTheirErrorsInDeckOrder)
     EXPECT_EQ(c.warnings[1].pos.col, 72);
 }
 
+// Expected: NAMELIST takes the last of a scalar's repeated assignments (the
+// value read is 120), and the reader warns at the last one, naming both
+// (a new user's FREF given twice was taken silently); with --strict it is an
+// error there; an array element assigned twice is no such case.
+TEST(Deck, RepeatedScalarWarnsAndStrictRefuses)
+{
+    const std::string deck =
+        "T\n&CASE NBLADE = 4, FREF = 100., IAERO = 0, IMECH = 0,\n"
+        "  FREF = 120. /\n";
+    const Case c = one(deck);
+    EXPECT_EQ(c.fref_hz, 120.0);
+    ASSERT_EQ(c.warnings.size(), 1u);
+    EXPECT_EQ(c.warnings[0].text(),
+              "t.deck:3:3: warning: FREF is given 2 times (2:19 and 3:3): the last value is "
+              "taken; allowed each variable once");
+    mistflut::DeckOptions strict;
+    strict.strict = true;
+    try {
+        read_deck(deck, "t.deck", 1, strict);
+        ADD_FAILURE() << "--strict read the deck";
+    } catch (const nml::Error& e) {
+        EXPECT_EQ(e.pos.line, 3);
+        EXPECT_EQ(e.pos.col, 3);
+    }
+    EXPECT_TRUE(one("T\n&CASE NBLADE = 2, FREF = 100., IAERO = 0, IMECH = 0, GAMMA(1) = 0.1,\n"
+                    "  GAMMA(1) = 0.2 /\n")
+                    .warnings.empty());
+}
+
 // Expected: a card has 80 columns, so text past column 80 of a title card is
 // not part of the title: the title is columns 1-80, and the rest is a warning
 // at column 81 naming the columns cut (81-85 here: 85 characters); with
