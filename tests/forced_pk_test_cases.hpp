@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -34,6 +35,21 @@ Case torsion_case(const std::string& extra = "")
           << ") = " << 0.004 + 0.0003 * k << ",";
     return one_case("PK\n&CASE NBLADE = 6, FREF = 1000.," + std::string(tp125_deck::cascade) +
                     g.str() + " IPK = 1, IFORCE = 1, EO = 2, FEXCA = (0.8,0.3)," + extra + " /\n");
+}
+
+// The rotor of the forced_held_speed reference case: the six blades with a
+// quarter of the mistuning, no mechanical damping, ETA 0.53 (a lightly damped
+// ND -1 family), forced by EO 3 over FRFROM..FRTO (Hz).
+Case neutral_rotor(double frfrom, double frto)
+{
+    std::ostringstream band;
+    band << " FRFROM = " << frfrom << ", FRTO = " << frto << ",";
+    Case c = torsion_case(band.str());
+    c.eta = 0.53;
+    c.eo = 3;
+    std::fill(c.dpi.begin(), c.dpi.end(), 0.0);
+    for (double& g : c.gamma) g *= 0.25;
+    return c;
 }
 
 // The report form's analysis of a case (its phases at RFREQ, its support):

@@ -77,6 +77,20 @@ const char* const table1_gamma[12] = {"0",      "-0.0055", "-0.0015", "-0.0008",
 const char* const table1_dpi[12] = {"0.0025", "0.0040", "0.0020", "0.0026", "0.0025", "0.0022",
                                     "0.0029", "0.0052", "0.0052", "0.0056", "0.0055", "0.0055"};
 
+// With --strict the deck is an error, the first at line:col.
+void expect_strict_error_at(const std::string& deck, int line, int col)
+{
+    mistflut::DeckOptions strict;
+    strict.strict = true;
+    try {
+        mistflut::read_deck(deck, "t.deck", 1, strict);
+        ADD_FAILURE() << "--strict read the deck";
+    } catch (const nml::Error& e) {
+        EXPECT_EQ(e.pos.line, line);
+        EXPECT_EQ(e.pos.col, col);
+    }
+}
+
 }  // namespace
 
 // ---- Defaults ----
@@ -469,15 +483,7 @@ TEST(Deck, CardWarningsAndStrict)
     EXPECT_EQ(c.warnings[0].text(),
               "t.deck:3:61: warning: case 1 ('W'), cascade card: blank inside the number '5 0.' "
               "in columns 61-70, read as '50.' (blanks ignored); allowed a number without blanks");
-    mistflut::DeckOptions strict;
-    strict.strict = true;
-    try {
-        read_deck(deck, "t.deck", 1, strict);
-        ADD_FAILURE() << "--strict read the deck";
-    } catch (const nml::Error& e) {
-        EXPECT_EQ(e.pos.line, 3);
-        EXPECT_EQ(e.pos.col, 61);
-    }
+    expect_strict_error_at(deck, 3, 61);
     EXPECT_TRUE(one("N\n&CASE NBLADE=2, IAERO=0, FREF=50. /\n").warnings.empty());
 }
 
@@ -530,15 +536,7 @@ TEST(Deck, RepeatedScalarWarnsAndStrictRefuses)
     EXPECT_EQ(c.warnings[0].text(),
               "t.deck:3:3: warning: FREF is given 2 times (2:19 and 3:3): the last value is "
               "taken; allowed each variable once");
-    mistflut::DeckOptions strict;
-    strict.strict = true;
-    try {
-        read_deck(deck, "t.deck", 1, strict);
-        ADD_FAILURE() << "--strict read the deck";
-    } catch (const nml::Error& e) {
-        EXPECT_EQ(e.pos.line, 3);
-        EXPECT_EQ(e.pos.col, 3);
-    }
+    expect_strict_error_at(deck, 3, 3);
     EXPECT_TRUE(one("T\n&CASE NBLADE = 2, FREF = 100., IAERO = 0, IMECH = 0, GAMMA(1) = 0.1,\n"
                     "  GAMMA(1) = 0.2 /\n")
                     .warnings.empty());
@@ -560,15 +558,7 @@ TEST(Deck, LongTitleWarnsAndStrictRefuses)
               "t.deck:1:81: warning: the title card has text past column 80 (columns 81-85 are "
               "not part of the title); allowed a title of at most 80 columns");
     EXPECT_TRUE(one(title80 + "     " + group).warnings.empty());
-    mistflut::DeckOptions strict;
-    strict.strict = true;
-    try {
-        read_deck(title80 + "CUT!!" + group, "t.deck", 1, strict);
-        ADD_FAILURE() << "--strict read the deck";
-    } catch (const nml::Error& e) {
-        EXPECT_EQ(e.pos.line, 1);
-        EXPECT_EQ(e.pos.col, 81);
-    }
+    expect_strict_error_at(title80 + "CUT!!" + group, 1, 81);
 }
 
 // Expected: a misspelt name gone past, then a syntax error in the same group:

@@ -535,11 +535,7 @@ TEST(ForcedPk, PeakOnALightlyDampedModeIsItsSingleModeResonance)
 // wave's mode Im p ~ 0.05, the largest peak's ~ 0.0026). Expected: the caveat.
 TEST(ForcedPk, ListingSaysWhenThePeakIsOnANearlyNeutralMode)
 {
-    Case c = torsion_case(" FRFROM = 1018., FRTO = 1032.,");
-    c.eta = 0.53;
-    c.eo = 3;
-    std::fill(c.dpi.begin(), c.dpi.end(), 0.0);
-    for (double& g : c.gamma) g *= 0.25;
+    Case c = neutral_rotor(1018.0, 1032.0);
     const ForcedStudy st = forced_study(c, report_base(c), 1);
     ASSERT_TRUE(st.deck.amp.peak_mode && st.deck.tuned.mode.settled);
     EXPECT_GE(st.deck.amp.peak_damping, 0.0);

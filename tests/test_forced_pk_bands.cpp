@@ -24,11 +24,7 @@ using namespace mistflut;
 // to the crossing straddled (docs/theory.md §4.12).
 TEST(ForcedPk, PanelsNextToACrossingReachTheTolerance)
 {
-    Case c = torsion_case();
-    c.eta = 0.53;
-    c.eo = 3;
-    std::fill(c.dpi.begin(), c.dpi.end(), 0.0);
-    for (double& g : c.gamma) g *= 0.25;
+    const Case c = neutral_rotor(1018.0, 1032.0);  // the band of the loads below is its own
     const FrequencyLoads l = interpolate_loads(c, 0.9342278, 1.0587085);
     EXPECT_FALSE(l.crossings.empty());
     EXPECT_TRUE(l.converged);
@@ -43,11 +39,7 @@ TEST(ForcedPk, PanelsNextToACrossingReachTheTolerance)
 // peaks, has no such note.
 TEST(ForcedPk, BandWithoutAPeakIsFlagged)
 {
-    Case c = torsion_case(" FRFROM = 1040., FRTO = 1050.,");
-    c.eta = 0.53;
-    c.eo = 3;
-    std::fill(c.dpi.begin(), c.dpi.end(), 0.0);
-    for (double& g : c.gamma) g *= 0.25;
+    Case c = neutral_rotor(1040.0, 1050.0);
     const ForcedStudy st = forced_study(c, report_base(c), 1);
     const double lo = 1040.0 / c.fref_hz, in = 1040.1 / c.fref_hz;
     for (int k = 0; k < c.nblade; ++k)

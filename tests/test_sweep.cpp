@@ -48,6 +48,18 @@ Case rotor(int n = 8)
     return c;
 }
 
+// Case 1 of a reference deck (reference_cases/) swept in var from `from` to `to`.
+Case reference_swept(const std::string& deck, const char* var, double from, double to, int n)
+{
+    const std::string path = std::string(MF_SOURCE_DIR) + "/reference_cases/" + deck;
+    Case c = read_deck(test_files::slurp(path), path, 1).at(0);
+    c.sweep = var;
+    c.swfrom = from;
+    c.swto = to;
+    c.nsweep = n;
+    return c;
+}
+
 double least_damping_at(const Case& c, double x)
 {
     return least_stable(analyse_case(with_sweep_value(c, x))).min_damping;
@@ -240,16 +252,11 @@ TEST(SweepListing, SigmafVerdictIsThatOfTheDecksBlades)
 // so.
 TEST(SweepListing, PkVerdictSplitsConsistentFromReportFormRoots)
 {
-    const std::string path = std::string(MF_SOURCE_DIR) + "/reference_cases/forced_held_speed.nml";
-    Case c = read_deck(test_files::slurp(path), path, 1).at(0);
+    Case c = reference_swept("forced_held_speed.nml", "AMU", 0.7, 0.8, 3);
     c.iforce = 0;
     c.nmc = 0;
     c.eta = 0.44;
     c.npk = 1;
-    c.sweep = "AMU";
-    c.swfrom = 0.7;
-    c.swto = 0.8;
-    c.nsweep = 3;
     ASSERT_EQ(c.ipk, 1);
     const CaseResult base = analyse_case(c);
     int consistent = 0, consistent_unstable = 0, report_unstable = 0;
@@ -296,15 +303,10 @@ TEST(SweepListing, PkVerdictSplitsConsistentFromReportFormRoots)
 // the boundary is flagged a jump, and the listing says it is not a zero.
 TEST(SweepListing, PkJumpIsNotListedAsAZero)
 {
-    const std::string path = std::string(MF_SOURCE_DIR) + "/reference_cases/fig09_tp125.nml";
-    Case c = read_deck(test_files::slurp(path), path, 1).at(0);
+    Case c = reference_swept("fig09_tp125.nml", "RFREQ", 1.87, 1.89, 2);
     c.ipk = 1;
     c.npk = 1;
     c.ivec = 0;
-    c.sweep = "RFREQ";
-    c.swfrom = 1.87;
-    c.swto = 1.89;
-    c.nsweep = 2;
     const CaseResult base = analyse_case(c);
     const SweepResult sw = sweep(c, base, 2);
     const auto jump =
