@@ -312,8 +312,8 @@ std::string eigen_section(const Case& c, const CaseResult& r)
     const int n = c.nblade;
     const std::vector<FlutterMode>& modes = r.eigen.modes;
     std::string s = heading("EIGENVALUES (APPENDIX A EQ. 21), ORDERED BY DAMPING IM P");
-    s += "  P = (W^2 - W0^2)/W0^2 = -NU/(1+NU).  IM P > 0 STABLE, IM P < 0 FLUTTER; THE MODE'S"
-         " LOSS FACTOR IS IM P / RE(1+P).\n";
+    s += "  P = (W^2 - W0^2)/W0^2 = -NU/(1+NU).  IM P > 0 STABLE, IM P < 0 FLUTTER; THE LOSS"
+         " FACTOR OF A MODE IS IM(W^2)/RE(W^2).\n";
     s += pk_note(c);
     s += "  INDEX       NU RE        NU IM         P RE         P IM    FREQ HZ     LOG DEC"
          "  STATE      ND" +

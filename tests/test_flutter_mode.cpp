@@ -108,11 +108,12 @@ TEST(FlutterMode, StaticDivergenceIsNamed)
 }
 
 // Expected: the eigenvalue table's header says the mode's loss factor is
-// Im p / Re(1 + p): with 1 + p = (W_r/W0)^2 (1 + i g) the structural loss
+// Im(W^2)/Re(W^2) = Im p / Re(1 + p): with 1 + p = (W_r/W0)^2 (1 + i g) the structural loss
 // factor g, and the log decrement is pi g to first order in g (the root
 // sqrt(1 + p) = (W_r/W0)(1 + i g/2 + O(g^2))), so the two agree to g^2. A
 // bending-like mode far below W0 (p = -0.806883 + 0.001388i, bt_tp125's
-// listing) shows that Im p alone is not g there: it is g (W_r/W0)^2, 0.19 g.
+// listing) shows that Im p alone is not g there: it is g (W_r/W0)^2, 0.19 g
+// (g = 0.0072, from its log decrement 0.022586).
 TEST(FlutterMode, LossFactorIsImPOverRe1PlusP)
 {
     for (cplx p : {cplx(-0.806883, 0.001388), cplx(0.0776, 0.0211), cplx(-0.18, 0.0057)}) {
@@ -120,6 +121,4 @@ TEST(FlutterMode, LossFactorIsImPOverRe1PlusP)
         const double g = p.imag() / (1.0 + p.real());
         EXPECT_NEAR(m.logdec / pi, g, g * g) << p;
     }
-    const double g = 0.001388 / 0.193117;        // the bending-like mode's loss factor, 0.0072
-    EXPECT_NEAR(0.001388 / g, 0.193117, 1e-12);  // Im p is g times Re(1 + p)
 }
