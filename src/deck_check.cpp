@@ -171,10 +171,10 @@ bool Builder::check_frequency_or_departure(const std::string& freq, const std::s
 }
 
 // The table's required-if rules on IAERO and IMECH, and IMECH = 3's ASUP.
-void Builder::check_required()
+void Builder::check_required(bool scalars_only)
 {
     for (const DeckVariable& dv : deck_variables()) {
-        if (!dv.rule) continue;
+        if (!dv.rule || (scalars_only && dv.rank != 0)) continue;
         for (const char* on : {"IAERO", "IMECH", "IBLADE"}) {
             const std::string o = on;
             const std::optional<long long>& v = o == "IAERO" ? iaero_
@@ -379,7 +379,16 @@ void Builder::throw_if_any()
 Case Builder::build()
 {
     check_each();
-    if (!check_nblade()) throw_if_any();
+    if (!check_nblade()) {  // the missing scalars too, all errors at once
+        for (const GivenValue& g : in_.given)
+            if (!rejected_.count(&g) && find_deck_variable(g.name)->rank == 0 && g.k == 0)
+                scalar_[g.name] = &g;
+        iaero_ = known("IAERO");
+        imech_ = known("IMECH");
+        iblade_ = known("IBLADE");
+        check_required(true);
+        throw_if_any();
+    }
     counts_ = {n_, max_strips, max_modes};
     for (const char* count : {"NSTRIP", "NMODE"})
         for (const GivenValue& g : in_.given)

@@ -542,6 +542,18 @@ TEST(Deck, RepeatedScalarWarnsAndStrictRefuses)
                     .warnings.empty());
 }
 
+// Expected: a deck without NBLADE still says which other required scalars it
+// lacks (all errors at once, docs/deck.md; a new user saw them only after
+// adding NBLADE); the arrays, whose range NBLADE decides, are not checked.
+TEST(Deck, MissingNbladeHidesNoOtherMissingScalar)
+{
+    const std::string e = error_of("T\n&CASE FREF = 100., SOVERC = 0.8 /\n");
+    EXPECT_EQ(e.find("t.deck:2:33: error: NBLADE is missing;"), 0u) << e;
+    EXPECT_NE(e.find("STAGGR is missing (required when IAERO = 1)"), std::string::npos) << e;
+    EXPECT_NE(e.find("AMU is missing (required when IAERO = 1)"), std::string::npos) << e;
+    EXPECT_EQ(e.find("SOVERC is missing"), std::string::npos) << e;
+}
+
 // Expected: a card has 80 columns, so text past column 80 of a title card is
 // not part of the title: the title is columns 1-80, and the rest is a warning
 // at column 81 naming the columns cut (81-85 here: 85 characters); with
