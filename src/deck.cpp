@@ -9,6 +9,7 @@
 #include "deck.hpp"
 
 #include "deck_cards.hpp"
+#include "deck_check_detail.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -192,8 +193,6 @@ nml::GroupSpec case_group(int asup_dim, int nblade_dim, long long nblade)
     return spec;
 }
 
-// Reads one NAMELIST case whose group starts at lines[start]. *next is set
-// once the group was read (a DeckErrors then leaves the deck readable).
 // A scalar assigned more than once: NAMELIST takes the last; the reader doubts
 // it (a value left from an edit), at the last assignment.
 std::vector<nml::Warning> repeated_scalars(const nml::Group& group)
@@ -206,8 +205,7 @@ std::vector<nml::Warning> repeated_scalars(const nml::Group& group)
             lines += (k == 0                                 ? ""
                           : k + 1 == var.scalar_names.size() ? " and "
                                                              : ", ") +
-                std::to_string(var.scalar_names[k].line) + ":" +
-                std::to_string(var.scalar_names[k].col);
+                deck_detail::pos_text(var.scalar_names[k]);
         out.push_back({var.scalar_names.back(),
                        var.spec->name + " is given " + std::to_string(var.scalar_names.size()) +
                            " times (" + lines +
@@ -217,6 +215,8 @@ std::vector<nml::Warning> repeated_scalars(const nml::Group& group)
     return out;
 }
 
+// Reads one NAMELIST case whose group starts at lines[start]. *next is set
+// once the group was read (a DeckErrors then leaves the deck readable).
 Case namelist_case(const std::vector<std::string>& lines, std::size_t start,
                    const std::string& file, int number, const std::string& title, const Pos& where,
                    const DeckOptions& options, std::size_t* next)

@@ -78,6 +78,7 @@ private:
     void need_all(const std::string& name, const std::string& why);
     void check_blades();
     bool check_frequency_or_departure(const std::string& freq, const std::string& departure);
+    void read_switches();
     void check_required(bool scalars_only = false);  // scalars_only: no NBLADE to count by
     void check_no_effect();
     void check_sweep();

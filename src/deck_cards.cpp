@@ -12,6 +12,7 @@
 
 #include "cards.hpp"
 #include "deck_card_reader.hpp"
+#include "deck_check_detail.hpp"
 
 #include <algorithm>
 #include <map>
@@ -353,7 +354,7 @@ Case card_case(const std::vector<std::string>& lines, std::size_t control, const
     std::vector<nml::Warning> warnings;
     if (!options.strict) warnings = rd.warnings();
     std::stable_sort(warnings.begin(), warnings.end(), [](const auto& a, const auto& b) {
-        return a.pos.line != b.pos.line ? a.pos.line < b.pos.line : a.pos.col < b.pos.col;
+        return deck_detail::before(a.pos, b.pos);
     });
     try {
         Case c = build_case(in);

@@ -370,10 +370,16 @@ void Builder::check_force_shape()
 
 void Builder::throw_if_any()
 {
-    if (bad_.list.empty()) return;
-    std::stable_sort(bad_.list.begin(), bad_.list.end(),
-                     [](const nml::Error& a, const nml::Error& b) { return before(a.pos, b.pos); });
-    throw DeckErrors(bad_.list, false);
+    if (!bad_.list.empty()) throw DeckErrors(bad_.list, false);  // which sorts them
+}
+
+// The switches the other checks depend on, from the scalars read.
+void Builder::read_switches()
+{
+    iaero_ = known("IAERO");
+    imech_ = known("IMECH");
+    nmc_ = known("NMC");
+    iblade_ = known("IBLADE");
 }
 
 Case Builder::build()
@@ -383,9 +389,7 @@ Case Builder::build()
         for (const GivenValue& g : in_.given)
             if (!rejected_.count(&g) && find_deck_variable(g.name)->rank == 0 && g.k == 0)
                 scalar_[g.name] = &g;
-        iaero_ = known("IAERO");
-        imech_ = known("IMECH");
-        iblade_ = known("IBLADE");
+        read_switches();
         check_required(true);
         throw_if_any();
     }
@@ -399,10 +403,7 @@ Case Builder::build()
             }
     check_indices();
     check_lists();
-    iaero_ = known("IAERO");
-    imech_ = known("IMECH");
-    nmc_ = known("NMC");
-    iblade_ = known("IBLADE");
+    read_switches();
     if (!given_bad_.count("SWEEP")) sweep_ = has("SWEEP") ? upper_trim(value("SWEEP").s) : "";
     check_blades();
     check_required();

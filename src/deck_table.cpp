@@ -3,6 +3,7 @@
 // The builder (deck_check.cpp), the NAMELIST group, the listing's INPUT echo,
 // --help and docs/deck.md (checked by test_deck) all read this table.
 #include "deck.hpp"
+#include "deck_check_detail.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -508,9 +509,7 @@ DeckErrors::DeckErrors(std::vector<nml::Error> all, bool was_cut, std::vector<nm
         });
         if (!seen) errors.push_back(std::move(e));
     }
-    auto before = [](const nml::Pos& a, const nml::Pos& b) {
-        return a.line != b.line ? a.line < b.line : a.col < b.col;
-    };
+    using deck_detail::before;
     std::stable_sort(errors.begin(), errors.end(), [&](const nml::Error& a, const nml::Error& b) {
         return before(a.pos, b.pos);
     });

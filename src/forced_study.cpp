@@ -121,11 +121,11 @@ PercentileEstimate percentile_estimate(const std::vector<double>& ascending, dou
             k * std::log(q) + (n - k) * std::log1p(-q);
     };
     int r = 0;  // the largest r with P(K <= r - 1) <= tail, 0: none
-    for (double below = 0.0; r < n && below + std::exp(log_pmf(r)) <= percentile_tail; ++r)
-        below += std::exp(log_pmf(r));
+    for (double below = std::exp(log_pmf(0)); r < n && below <= percentile_tail;)
+        below += std::exp(log_pmf(++r));
     int s = n + 1;  // the smallest s with P(K >= s) <= tail, n + 1: none
-    for (double above = 0.0; s > 1 && above + std::exp(log_pmf(s - 1)) <= percentile_tail; --s)
-        above += std::exp(log_pmf(s - 1));
+    for (double above = std::exp(log_pmf(n)); s > 1 && above <= percentile_tail;)
+        above += std::exp(log_pmf(--s - 1));
     PercentileEstimate p;
     p.q = q;
     p.value = percentile(ascending, q);

@@ -241,12 +241,11 @@ static std::string sweep_search_text(const Case& c, const SweepResult& sw)
     };
     row(printf_string("G  NSWEEP = %d EQUALLY SPACED, SWFROM TO SWTO", c.nsweep), count[0]);
     if (sw.crossings.empty() && count[1] + count[2] == 0) {
-        const bool moves = c.sweep == "RFREQ" || c.sweep == "MACH" || c.sweep == "SOVERC" ||
-            c.sweep == "STAGGR";  // Eq. (4)'s variables
         s += "    X, N  NONE: " +
             (c.iaero != 1 ? c.sweep + " (NO SMITH AERODYNAMICS)\n"
-                 : moves  ? std::string("NO EQ. (4) PHASE MEETS A BLADE PHASE IN THE RANGE\n")
-                          : c.sweep + " DOES NOT MOVE THE EQ. (4) PHASES\n");
+                 : aerodynamic_sweep(c.sweep)
+                 ? std::string("NO EQ. (4) PHASE MEETS A BLADE PHASE IN THE RANGE\n")
+                 : c.sweep + " DOES NOT MOVE THE EQ. (4) PHASES\n");
     } else {
         row("X  EQ. (4) BETA+ OR BETA- EQUALS A BLADE PHASE 2 PI R/N", count[1]);
         row(printf_string("N  EITHER SIDE OF AN X: EQ. (4) PHASE = 2 PI R/N +- D,"

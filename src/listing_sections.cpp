@@ -130,11 +130,6 @@ std::string blade_table(const Case& c)
     return s;
 }
 
-// The legacy (NCOLL) coefficients' accuracy, per phase: the NCOLL + 2 indicator and, where it
-// was computed (--legacy-error, or the indicator above smith.hpp's kLegacySuspect), the
-// difference to the converged coefficients; a warning names the phases more than
-// kLegacyWarn off (by the indicator where the converged solution failed). Nothing when no
-// phase needed (or was asked for) the converged solution.
 double legacy_offset(const PhaseResult& ph)
 {
     // without a converged solution (it failed) the indicator is the estimate
@@ -142,6 +137,11 @@ double legacy_offset(const PhaseResult& ph)
                                              : ph.smith.legacy_indicator;
 }
 
+// The legacy (NCOLL) coefficients' accuracy, per phase: the NCOLL + 2 indicator and, where it
+// was computed (--legacy-error, or the indicator above smith.hpp's kLegacySuspect), the
+// difference to the converged coefficients; a warning names the phases more than
+// kLegacyWarn off (by the indicator where the converged solution failed). Nothing when no
+// phase needed (or was asked for) the converged solution.
 static std::string legacy_accuracy(const Case& c, const CaseResult& r)
 {
     bool any = false;

@@ -513,18 +513,18 @@ PkScreen screen_modes(const Case& c, const std::vector<double>& support,
     return out;
 }
 
-// NPK = 0 (or at least every mode): every mode followed from the report
-// form. Else the screen (screen_modes, up to pk_screen_passes passes) ranks
-// the modes by their estimated damping (Im p, then Re p, then the report
-// form's order) and the NPK first of that
-// ranking are followed from the report form, as NPK = 0 follows them (so each
-// settles where NPK = 0's does).
 bool pk_follows_every_mode(const Case& c)
 {
     const int dof = c.iblade == 2 ? 2 : c.iblade == 3 ? c.nmode : 1;
     return c.npk == 0 || c.npk >= c.nblade * dof;
 }
 
+// NPK = 0 (or at least every mode): every mode followed from the report
+// form. Else the screen (screen_modes, up to pk_screen_passes passes) ranks
+// the modes by their estimated damping (Im p, then Re p, then the report
+// form's order) and the NPK first of that
+// ranking are followed from the report form, as NPK = 0 follows them (so each
+// settles where NPK = 0's does).
 void make_frequency_consistent(const Case& c, const std::vector<double>& support, CaseResult& r,
                                double damping_frequency_ratio)
 {

@@ -17,13 +17,12 @@
 
 namespace mistflut {
 
-namespace {
-
-// True for the swept variables that change the coefficients (and Eq. 4).
 bool aerodynamic_sweep(const std::string& v)
 {
     return v == "RFREQ" || v == "MACH" || v == "SOVERC" || v == "STAGGR";
 }
+
+namespace {
 
 // The cascade of c with the swept variable at x (the mapping of
 // with_sweep_value and case_cascade, without copying the case).

@@ -144,6 +144,10 @@ std::vector<ResonanceCrossing> resonance_crossings(const Case& c, double from, d
 // mean is no mode's). base is the case's own result.
 SweepResult sweep(const Case& c, const CaseResult& base, int nthreads);
 
+// True for the swept variables that change the coefficients (and Eq. 4):
+// RFREQ, MACH, SOVERC, STAGGR.
+bool aerodynamic_sweep(const std::string& v);
+
 // The case with the swept variable set to value (SWEEP names the variable),
 // and the deck's own value of that variable.
 Case with_sweep_value(const Case& c, double value);
