@@ -36,6 +36,16 @@ Cascade case_cascade(const Case& c)
     return cascade;
 }
 
+SmithOptions case_smith_options(const Case& c)
+{
+    SmithOptions options;
+    options.ncoll = c.ncoll;
+    options.converged = c.iconv == 1;
+    options.atol = c.atol;
+    options.legacy_error = c.legacy_error;
+    return options;
+}
+
 // The phases of c; with reuse, those of reuse->phases except where fresh
 // (size N) is nonzero.
 static std::vector<PhaseResult> aerodynamics(const Case& c, const CaseResult* reuse,
@@ -45,11 +55,7 @@ static std::vector<PhaseResult> aerodynamics(const Case& c, const CaseResult* re
     const int n = c.nblade;
     std::vector<PhaseResult> phases(n);
     const Cascade cascade = case_cascade(c);
-    SmithOptions options;
-    options.ncoll = c.ncoll;
-    options.converged = c.iconv == 1;
-    options.atol = c.atol;
-    options.legacy_error = c.legacy_error;
+    const SmithOptions options = case_smith_options(c);
     if (c.iaero == 1) {
         out.have_resonance = true;
         out.resonance = acoustic_resonance(cascade);

@@ -125,5 +125,7 @@ Ring case_ring(const Case& c);
 
 // The cascade of a case for Smith's theory: s/c, xi = 90 deg - STAGGR, M, lam.
 Cascade case_cascade(const Case& c);
+// The coefficient routine's options of c (NCOLL, ICONV, ATOL, --legacy-error).
+SmithOptions case_smith_options(const Case& c);
 
 }  // namespace mistflut

@@ -303,6 +303,21 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
     return least_stable_on_branch(c, support, start, damping_frequency_ratio, reuse, found);
 }
 
+LeCoefficients screen_node(const Case& c, double beta, double lam)
+{
+    Cascade cascade = case_cascade(c);
+    cascade.reduced_frequency = lam;
+    SmithOptions options = case_smith_options(c);
+    options.atol = std::max(c.atol, pk_screen_atol);
+    options.fit_tol = pk_screen_fit;
+    try {
+        return smith_coefficients(cascade, beta, options).c;
+    } catch (const NumericalFailure&) {
+        options.fit_tol = 0.0;
+        return smith_coefficients(cascade, beta, options).c;
+    }
+}
+
 ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterMode>& modes,
                                        const std::vector<PhaseResult>& phases)
 {
@@ -357,12 +372,7 @@ ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterM
             auto known =
                 std::find_if(done.begin(), done.end(), [w](const auto& d) { return d.first == w; });
             if (known == done.end()) {
-                Case s = c;
-                s.rfreq = w * lam0;
-                s.atol = std::max(c.atol, pk_screen_atol);
-                std::vector<char> fresh(c.nblade, 0);
-                fresh[r] = 1;
-                done.emplace_back(w, case_phases(s, phases, fresh)[r].smith.c);
+                done.emplace_back(w, screen_node(c, phases[r].beta, w * lam0));
                 ++out.smith_phases;
                 known = done.end() - 1;
             }

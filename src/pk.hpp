@@ -50,10 +50,20 @@ constexpr double pk_screen_tolerance = 2e-2;
 constexpr int pk_screen_max_intervals = 16;
 constexpr double pk_screen_margin = 0.1;
 // The series' nodes are Smith's converged coefficients to this ATOL (or the
-// deck's, if looser; ICONV = 1): below the series' own error (its bound
-// pk_screen_tolerance; the kept level's error 1e-7 to 1e-4) and the screen's
-// pk_screen_settle. The follow's exact passes take the deck's ATOL.
+// deck's, if looser; ICONV = 1) on a kernel fitted to pk_screen_fit of its
+// largest Chebyshev coefficient instead of 1e-14 (at TP125 a 27-point fit
+// where the full one takes 81). Their error, about pk_screen_fit of the
+// largest coefficient at worst (4e-7 of it at TP125), stays below the
+// series' own (its bound pk_screen_tolerance; the kept level's error 1e-7 to
+// 1e-4) and the screen's pk_screen_settle. The follow's exact passes take the
+// deck's ATOL and the full fit.
 constexpr double pk_screen_atol = 1e-6;
+constexpr double pk_screen_fit = 1e-5;
+
+// A node of the screen's series: Smith's coefficients of phase beta at lam
+// (the case's cascade) to the ATOL and fit above; where that does not
+// converge, on the full fit.
+LeCoefficients screen_node(const Case& c, double beta, double lam);
 
 // The screen (docs/theory.md §8.1): every report-form mode's eigenvalue near
 // its own frequency; interpolate false: every phase computed exactly at each

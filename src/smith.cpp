@@ -181,7 +181,8 @@ std::vector<cplx> solve_case(const Flow& f, const SmithOptions& options, const c
                              const cplx* extra_v1, int* terms, LeCoefficients* le,
                              LeCoefficients* err, const char* who, SmithResult* res = nullptr)
 {
-    Problem p{f, fit_kernel(f), {}, {1.0, 1.0, 0.0}, {kI * f.lam, 0.0, 0.0}, 2};
+    const double fit_tol = options.fit_tol > 0.0 ? options.fit_tol : kFitTol;
+    Problem p{f, fit_kernel(f, fit_tol), {}, {1.0, 1.0, 0.0}, {kI * f.lam, 0.0, 0.0}, 2};
     p.lt = log_transform(p.kf);
     if (extra_v0) {
         p.v0[2] = *extra_v0;

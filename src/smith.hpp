@@ -39,6 +39,11 @@ struct SmithOptions {
     // Legacy only: also solve to atol beside it and report the difference (--legacy-error).
     // Without it the converged solution is still computed when the cheap indicator fires.
     bool legacy_error = false;
+    // The kernel fit's tolerance (0: the routine's own, 1e-14 of the largest Chebyshev
+    // coefficient). Looser only for coefficients wanted to about 1e-6 (the p-k screen's
+    // series nodes): the error estimate of the converged solution then leaves out the
+    // fit's error.
+    double fit_tol = 0.0;
 };
 
 // Difference of the legacy coefficients to the converged ones above which the listing warns.

@@ -378,7 +378,7 @@ double series_bound(const ChebSeries& s)
 // n^-4 times p_2 / (2n)^2 ... the fits resolve it with 81-243 points.
 constexpr double kLogGrowth = 1e3;
 constexpr int kMinLogDegree = 1;
-ChebSeries split_log_coefficient(const Flow& f, bool* truncated)
+ChebSeries split_log_coefficient(const Flow& f, bool* truncated, double tol)
 {
     // point n - 1 - k of a level is point k mirrored: both made together (log_coefficient_pair)
     std::vector<cplx> mirrored[kFitLevels];
@@ -393,7 +393,7 @@ ChebSeries split_log_coefficient(const Flow& f, bool* truncated)
             mirrored[l][size_t(n - 1 - k)] = p[1];
             return p[0];
         },
-        -1.0, 1.0);
+        -1.0, 1.0, tol);
     const double p0 = std::abs((f.lpoly[0][0][0] + f.lpoly[0][1][0]) / f.s);  // P(0)
     *truncated = false;
     if (series_bound(full) <= kLogGrowth * p0 || !(p0 > 0.0)) return full;
@@ -408,16 +408,16 @@ ChebSeries split_log_coefficient(const Flow& f, bool* truncated)
     }
     const std::vector<cplx> pm(p.begin(), p.begin() + std::min<size_t>(p.size(), size_t(m + 1)));
     const SplitPoly split(pm);
-    return adaptive_fit([&](double x) { return poly_at(split, x); }, -1.0, 1.0);
+    return adaptive_fit([&](double x) { return poly_at(split, x); }, -1.0, 1.0, tol);
 }
 
 }  // namespace
 
-MF_SIMD_CLONES KernelFit fit_kernel(const Flow& f)
+MF_SIMD_CLONES KernelFit fit_kernel(const Flow& f, double tol)
 {
     KernelFit k;
     bool truncated = false;
-    k.logc = split_log_coefficient(f, &truncated);
+    k.logc = split_log_coefficient(f, &truncated, tol);
     const std::shared_ptr<SharedTail> tail = shared_tail(f, truncated);
     // R = Kr - (fitted P) log|x| at x from kernel_regular's Kr and P. With a truncated P the
     // direct sums keep their (large) log part: it is not subtracted here only to be added back.
@@ -457,7 +457,7 @@ MF_SIMD_CLONES KernelFit fit_kernel(const Flow& f)
                 if (at[l][side].empty()) make_level(l, side == 0);
                 return at[l][side][size_t(i)];
             },
-            lo, lo + 1.0);
+            lo, lo + 1.0, tol);
     }
     return k;
 }

@@ -168,7 +168,9 @@ struct KernelFit {
     ChebSeries logc;
     ChebSeries reg[2];  // [0]: 0 < x <= 1, [1]: -1 <= x < 0
 };
-KernelFit fit_kernel(const Flow& f);
+// Fitted to tol (§4.8: kFitTol, 1e-14, unless a caller wants the coefficients only to
+// about a looser relative accuracy, SmithOptions::fit_tol).
+KernelFit fit_kernel(const Flow& f, double tol = kFitTol);
 
 }  // namespace smith_detail
 }  // namespace mistflut

@@ -209,10 +209,11 @@ inline double fit_point(double lo, double hi, int l, int k)
 
 // Chebyshev interpolant of fn(x, l, k) (x = fit_point(lo, hi, l, k)) on [lo, hi] from
 // n = 27, 81, 243, 729 first-kind points (nested: each level triples the last and reuses its
-// samples, point k of level l being point 3k + 1 of level l + 1) until resolved(kFitTol), then
-// chopped.
+// samples, point k of level l being point 3k + 1 of level l + 1) until resolved(tol), then
+// chopped at tol.
 template <class Fn>
-[[gnu::always_inline]] inline ChebSeries adaptive_fit_indexed(Fn fn, double lo, double hi)
+[[gnu::always_inline]] inline ChebSeries adaptive_fit_indexed(Fn fn, double lo, double hi,
+                                                              double tol = kFitTol)
 {
     std::vector<cplx> v;
     ChebSeries s;
@@ -231,17 +232,17 @@ template <class Fn>
         v.swap(w);
         s.c.assign(n, 0.0);
         level.transform(v.data(), s.c.data());
-        if (resolved(s, kFitTol) || l + 1 >= kFitLevels) break;
+        if (resolved(s, tol) || l + 1 >= kFitLevels) break;
     }
-    chop(s, kFitTol);
+    chop(s, tol);
     return s;
 }
 
 // The same for fn(x).
 template <class Fn>
-ChebSeries adaptive_fit(Fn fn, double lo, double hi)
+ChebSeries adaptive_fit(Fn fn, double lo, double hi, double tol = kFitTol)
 {
-    return adaptive_fit_indexed([&](double x, int, int) { return fn(x); }, lo, hi);
+    return adaptive_fit_indexed([&](double x, int, int) { return fn(x); }, lo, hi, tol);
 }
 
 }  // namespace smith_detail

@@ -94,16 +94,6 @@ std::vector<StripModes> strip_modes(const Case& c, double ratio)
 
 namespace {
 
-SmithOptions strip_smith_options(const Case& c)
-{
-    SmithOptions options;
-    options.ncoll = c.ncoll;
-    options.converged = c.iconv == 1;
-    options.atol = c.atol;
-    options.legacy_error = c.legacy_error;
-    return options;
-}
-
 // Strip j's phase r (1..N) on its cascade: Smith's coefficients (IAERO = 3:
 // the supplied ones), C_M about its axis and the incipient-flutter axes.
 PhaseResult strip_phase(const Case& c, int j, int r, const Cascade& cascade,
@@ -147,7 +137,7 @@ std::vector<std::vector<PhaseResult>> strip_aerodynamics(
             reused[j] = true;
         }
     }
-    const SmithOptions options = strip_smith_options(c);
+    const SmithOptions options = case_smith_options(c);
     // The outermost loop of a strip case: over the ranks too (a reused strip
     // travels as nothing).
     distributed_for(
@@ -170,7 +160,7 @@ std::vector<std::vector<PhaseResult>> strip_aerodynamics(
 std::vector<PhaseResult> strip_phases(const Case& c, int j, double ratio)
 {
     const Cascade cascade = strip_cascade(c, j, ratio);
-    const SmithOptions options = strip_smith_options(c);
+    const SmithOptions options = case_smith_options(c);
     std::vector<PhaseResult> out;
     for (int r = 1; r <= c.nblade; ++r) out.push_back(strip_phase(c, j, r, cascade, options));
     return out;

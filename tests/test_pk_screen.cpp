@@ -9,11 +9,13 @@
 #include "listing.hpp"
 #include "pk.hpp"
 #include "pk_test_cases.hpp"
+#include "smith.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -131,6 +133,53 @@ TEST(PkScreen, InterpolatedCoefficientsAreSmithsAtTheScreensLam)
         "  largest interpolation error at the screen's lam: %.2e of the largest "
         "coefficient (bound %.0e)\n",
         worst, pk_screen_tolerance);
+}
+
+// Expected: a screen node (screen_node: ATOL pk_screen_atol on a kernel
+// fitted to pk_screen_fit) is Smith's coefficient set on the full fit to ATOL
+// 1e-10 within pk_screen_fit of the largest coefficient. The fit drops
+// Chebyshev terms below pk_screen_fit of the kernel's largest and the
+// coefficients are integrals of the kernel, so their error is of that order;
+// measured: 5e-7 of the largest at TP125, 4.6e-6 and 4.9e-6 at the two hard
+// points (s/c 0.5, stagger 45 deg, M 0.8, lam 10; s/c 1, 30 deg, M 0.9,
+// lam 4), a margin of two or more. Half of TP125's phases at w 0.9, 1, 1.1.
+TEST(PkScreen, LooselyFittedNodesAreWithinTheFitTolerance)
+{
+    struct Point {
+        double soverc, staggr, mach, lam;
+        int nblade;
+    };
+    const Point points[] = {{0.8134, 29.75, 0.795, 1.79 * 0.9, 38},
+                            {0.8134, 29.75, 0.795, 1.79, 38},
+                            {0.8134, 29.75, 0.795, 1.79 * 1.1, 38},
+                            {0.5, 45.0, 0.8, 10.0, 4},
+                            {1.0, 30.0, 0.9, 4.0, 4}};
+    for (const Point& q : points) {
+        Case c;
+        c.soverc = q.soverc;
+        c.staggr_deg = q.staggr;
+        c.mach = q.mach;
+        c.rfreq = q.lam;
+        c.iconv = 1;
+        Cascade exact_cascade = case_cascade(c);
+        SmithOptions exact;
+        exact.converged = true;
+        exact.atol = 1e-10;
+        double worst = 0.0;
+        for (int r = 1; r < q.nblade; r += 2) {
+            const double beta = 2.0 * pi * r / q.nblade;
+            const LeCoefficients a = smith_coefficients(exact_cascade, beta, exact).c;
+            const LeCoefficients b = screen_node(c, beta, q.lam);
+            double big = 0.0, err = 0.0;
+            for (cplx x : {a.cfa, a.cma, a.cfq, a.cmq}) big = std::max(big, std::abs(x));
+            err = std::max({std::abs(a.cfa - b.cfa), std::abs(a.cma - b.cma),
+                            std::abs(a.cfq - b.cfq), std::abs(a.cmq - b.cmq)});
+            EXPECT_LE(err, pk_screen_fit * big) << "lam " << q.lam << " r " << r;
+            worst = std::max(worst, err / big);
+        }
+        std::printf("  s/c %.4g M %.3g lam %.4g: node error %.1e of the largest coefficient\n",
+                    q.soverc, q.mach, q.lam, worst);
+    }
 }
 
 // Expected: the interpolated screen's estimates are those of the screen with
