@@ -56,7 +56,7 @@ target_include_directories(mf_deck PUBLIC src)
 target_link_libraries(mf_deck PUBLIC namelist)
 
 add_library(mf_run STATIC src/analysis.cpp src/strips.cpp src/arrangement.cpp src/arrangement_search.cpp
-            src/listing_arrangement.cpp src/arrangement_plots.cpp src/studies.cpp src/forced.cpp src/forced_rotor.cpp src/forced_study.cpp src/listing_forced.cpp src/forced_plots.cpp src/sweep.cpp src/listing.cpp src/listing_blade.cpp src/listing_strips.cpp src/pk.cpp src/tables.cpp src/plots.cpp src/study_plots.cpp src/strip_plots.cpp src/vg_plots.cpp src/sweep_modes.cpp src/plot_labels.cpp
+            src/listing_arrangement.cpp src/arrangement_plots.cpp src/studies.cpp src/forced.cpp src/forced_rotor.cpp src/forced_study.cpp src/listing_forced.cpp src/forced_plots.cpp src/sweep.cpp src/listing.cpp src/listing_blade.cpp src/listing_strips.cpp src/pk.cpp src/pk_screen.cpp src/tables.cpp src/plots.cpp src/study_plots.cpp src/strip_plots.cpp src/vg_plots.cpp src/sweep_modes.cpp src/plot_labels.cpp
             src/locus_labels.cpp src/gnuplot.cpp)
 target_include_directories(mf_run PUBLIC src)
 target_link_libraries(mf_run PUBLIC mf_deck mf_smith mf_ring mf_flutter Threads::Threads)

@@ -377,6 +377,30 @@ std::vector<cplx> pencil_z(const std::vector<cplx>& l, const std::vector<cplx>& 
     return z;
 }
 
+namespace {
+
+// out = m y for the n x n row-major m, in real arithmetic: the same
+// operations, in the same order, as std::complex's products and sums,
+// without their checks for infinite parts (a NaN or an infinity reaches the
+// vector norm check of the next step).
+void times_vector(std::size_t n, const std::vector<cplx>& m, const std::vector<cplx>& y,
+                  std::vector<cplx>& out)
+{
+    const double* a = reinterpret_cast<const double*>(m.data());
+    const double* v = reinterpret_cast<const double*>(y.data());
+    for (std::size_t i = 0; i < n; ++i) {
+        double re = 0.0, im = 0.0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const double ar = a[2 * (i * n + k)], ai = a[2 * (i * n + k) + 1];
+            re += ar * v[2 * k] - ai * v[2 * k + 1];
+            im += ar * v[2 * k + 1] + ai * v[2 * k];
+        }
+        out[i] = cplx(re, im);
+    }
+}
+
+}  // namespace
+
 // Rayleigh-quotient iteration on the pair (flutter.hpp); the screen's and the follow's.
 cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& r, const std::vector<cplx>& l,
                          std::vector<cplx>& y, double residual, int max_steps, bool* converged)
@@ -388,6 +412,8 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& r, const std::vector<cp
     rf = std::sqrt(rf);
     std::vector<cplx> ry(nn), ly(nn);
     LuFactors lu(n, std::vector<cplx>(nn * nn));
+    double res_prev = 0.0;
+    int factored = 0;
     for (int step = 0;; ++step) {
         double yy = 0.0;
         for (const cplx& v : y) yy += std::norm(v);
@@ -397,29 +423,30 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& r, const std::vector<cp
         for (cplx& v : y) v /= ny;
         cplx q(0.0, 0.0);
         double lyy = 0.0;
+        times_vector(nn, r, y, ry);
+        times_vector(nn, l, y, ly);
         for (std::size_t i = 0; i < nn; ++i) {
-            ry[i] = 0.0;
-            ly[i] = 0.0;
-            for (std::size_t k = 0; k < nn; ++k) {
-                ry[i] += r[i * nn + k] * y[k];
-                ly[i] += l[i * nn + k] * y[k];
-            }
             q += std::conj(ly[i]) * ry[i];
             lyy += std::norm(ly[i]);
         }
         const cplx rho = q / lyy;
         double res = 0.0;
         for (std::size_t i = 0; i < nn; ++i) res += std::norm(ry[i] - rho * ly[i]);
-        if (std::sqrt(res) <= residual * rf) return rho;
-        if (step == max_steps) {
+        res = std::sqrt(res);
+        if (res <= residual * rf) return rho;
+        if (factored == max_steps || step == 4 * max_steps) {
             if (converged) *converged = false;
             return rho;
         }
-        for (std::size_t i = 0; i < nn; ++i)  // column-major R - rho L
-            for (std::size_t k = 0; k < nn; ++k)
-                lu.a[i + k * nn] = r[i * nn + k] - rho * l[i * nn + k];
-        if (lu.factor("IPK = 1 screen R - rho L", Singular::report) > 0)
-            return rho;  // R - rho L singular: rho is an eigenvalue
+        if (factored == 0 || res > 0.1 * res_prev) {
+            for (std::size_t i = 0; i < nn; ++i)  // column-major R - rho L
+                for (std::size_t k = 0; k < nn; ++k)
+                    lu.a[i + k * nn] = r[i * nn + k] - rho * l[i * nn + k];
+            ++factored;
+            if (lu.factor("IPK = 1 screen R - rho L", Singular::report) > 0)
+                return rho;  // R - rho L singular: rho is an eigenvalue
+        }
+        res_prev = res;
         y = ly;
         lu.solve(y.data(), 1, "IPK = 1 screen R - rho L");
     }

@@ -107,9 +107,11 @@ std::vector<cplx> pencil_z(const std::vector<cplx>& l, const std::vector<cplx>& 
 // The eigenvalue of R y = rho L y (n x n row-major; Z y = rho y, Z = L^-1 R)
 // that Rayleigh-quotient iteration reaches from the vector y of a mode of a
 // nearby pair: w = (R - rho L)^-1 L y, y = w/|w|, rho = (L y)^H R y / |L y|^2,
-// until |R y - rho L y| <= residual |R|_F |y| (y then unit 2-norm), at most
-// max_steps solves (then the last rho; converged false). A singular R - rho L
-// makes rho exact.
+// until |R y - rho L y| <= residual |R|_F |y| (y then unit 2-norm). The
+// factors of R - rho L are kept while a step lowers the residual tenfold
+// (inverse iteration with that shift) and renewed at the new rho otherwise:
+// at most max_steps factorisations and 4 max_steps solves (then the last rho;
+// converged false). A singular R - rho L makes rho exact.
 cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& r, const std::vector<cplx>& l,
                          std::vector<cplx>& y, double residual, int max_steps,
                          bool* converged = nullptr);

@@ -1,5 +1,6 @@
 // The frequency-consistent (p-k) form, IPK = 1 (pk.hpp; docs/theory.md §8.1).
 #include "pk.hpp"
+#include "pk_detail.hpp"
 
 #include "failure.hpp"
 #include "fixed_point.hpp"
@@ -14,13 +15,9 @@
 
 namespace mistflut {
 
-namespace {
+namespace pk_detail {
 
-// The root search on f(lam) = g(lam) - lam (fixed_point.hpp).
-using PkRoot = FixedPointSearch;
-
-// The next lam of the search (fixed_point_next, to pk_tolerance); a jump of g
-// (no fixed point) is a numerical failure naming the bracket.
+// pk_detail.hpp's contracts.
 double pk_next_lam(PkRoot& r, double lam, double f)
 {
     const double next = fixed_point_next(r, lam, f, pk_tolerance);
@@ -36,30 +33,31 @@ double pk_next_lam(PkRoot& r, double lam, double f)
     return next;
 }
 
-// In:  the case, its support compliance, the lam of the coefficients
-//      (IBLADE = 3: the frequency ratio of every strip's), with reuse and
-//      fresh the phases to keep (fresh[r - 1] = 0) and those to recompute.
-// Out: the eigenproblem input at lam with the flow speed held (its Z is
-//      assemble_z_pk(in, lam0), lam0 = RFREQ; IBLADE = 3: 1).
 FlutterInput pk_input(const Case& c, const std::vector<double>& support, double lam,
                       double damping_frequency_ratio, const std::vector<PhaseResult>* reuse,
-                      const std::vector<char>& fresh)
+                      const std::vector<char>& fresh, std::vector<PhaseResult>* used)
 {
     if (c.iblade == 3)
         return strip_flutter_input(c, strip_aerodynamics(c, lam, 1), lam, damping_frequency_ratio);
     Case s = c;
     s.rfreq = lam;
-    return flutter_input(s, reuse ? case_phases(s, *reuse, fresh) : case_phases(s), support,
-                         damping_frequency_ratio);
+    std::vector<PhaseResult> phases = reuse ? case_phases(s, *reuse, fresh) : case_phases(s);
+    const FlutterInput in = flutter_input(s, phases, support, damping_frequency_ratio);
+    if (used) *used = std::move(phases);
+    return in;
 }
 
-// The report form's phases may stand in for the phases a mode lacks (IBLADE
-// 1, 2 with the case's own N phases and a mode whose harmonics are known).
 bool can_reuse(const Case& c, const FlutterMode& m, const std::vector<PhaseResult>* reuse)
 {
     return c.iblade != 3 && reuse && reuse->size() == static_cast<std::size_t>(c.nblade) &&
         m.harmonics.size() == reuse->size();
 }
+
+}  // namespace pk_detail
+
+namespace {
+
+using namespace pk_detail;
 
 // A pass that matches by shape (follow_stage): the followed mode m by
 // Rayleigh-quotient iteration from the last shape instead of a full
@@ -128,6 +126,94 @@ FlutterMode matched_mode(const FlutterResult& res, const FlutterMode& start,
 // the tolerance (in a tuned row every phase but the mode's own).
 namespace {
 
+// The exact passes' carry (follow_stage with a series): for each phase the
+// last coefficients computed exactly and their lam (0: none yet).
+struct ExactPhases {
+    std::vector<PhaseResult> at;
+    std::vector<double> lam;
+};
+
+// Whether phase r's series may carry its coefficients from w: w inside the
+// band and not within 1e-6 of a panel's width of a branch end (an acoustic
+// resonance crossing, where the slope is infinite).
+bool carriable(const PiecewiseSeries& s, double w)
+{
+    if (s.panels.empty() || w < s.lo() || w > s.hi()) return false;
+    for (const ChebyshevSeries& p : s.panels) {
+        const double near = 1e-6 * (p.hi - p.lo);
+        if (w < p.lo - near || w > p.hi + near) continue;
+        if ((p.branch_lo && w - p.lo < near) || (p.branch_hi && p.hi - w < near)) return false;
+    }
+    return true;
+}
+
+// The phases of an exact pass at lam with a carry: a phase that fresh asks
+// for whose harmonic (weight) is at most pk_carry_harmonic and whose series
+// is carriable at its last exact lam takes those coefficients moved along the
+// series' slope to lam (moved = true) or left as they are (moved = false)
+// instead of a new set (held[r] = 1; fresh[r] cleared); the others fresh as
+// given. base: the phases the pass starts from (reuse or the report form's).
+std::vector<PhaseResult> carried_phases(const ScreenCoefficients& carry, const ExactPhases& last,
+                                        const std::vector<PhaseResult>& base,
+                                        const std::vector<double>& weight, double lam, double lam0,
+                                        bool moved, std::vector<char>& fresh,
+                                        std::vector<char>& held)
+{
+    std::vector<PhaseResult> out = base;
+    held.assign(fresh.size(), 0);
+    std::vector<cplx> v, slope;
+    for (std::size_t r = 0; r < fresh.size(); ++r) {
+        const double w = last.lam[r] / lam0;
+        if (!fresh[r] || weight[r] > pk_carry_harmonic || !(last.lam[r] > 0.0) ||
+            !carriable(carry.phase[r], w))
+            continue;
+        held[r] = 1;
+        fresh[r] = 0;
+        out[r] = last.at[r];
+        if (!moved) continue;
+        series_at(carry.phase[r], w, v, &slope);
+        const double dw = (lam - last.lam[r]) / lam0;
+        LeCoefficients& c = out[r].smith.c;
+        c = LeCoefficients{c.cfa + dw * slope[0], c.cma + dw * slope[1], c.cfq + dw * slope[2],
+                           c.cmq + dw * slope[3]};
+    }
+    return out;
+}
+
+// The followed mode of one pass at lam (follow_stage): the eigenproblem of
+// the phases base (fresh: those computed anew; used: the phases it took), the
+// mode by Rayleigh-quotient iteration from shape (followed_by_rayleigh), or
+// from a full eigensolve: by frequency on the first pass, else by shape.
+FlutterMode pass_mode(const Case& c, const std::vector<double>& support, const FlutterMode& start,
+                      double dfr, double lam, double lam0, const std::vector<PhaseResult>* base,
+                      const std::vector<char>& fresh, const std::vector<cplx>& shape, bool first,
+                      std::vector<PhaseResult>* used)
+{
+    const FlutterInput in = pk_input(c, support, lam, dfr, base, fresh, used);
+    std::vector<cplx> l, rm;  // the pair behind Z; Z only for a full eigensolve
+    pk_pencil(in, lam0, l, rm);
+    FlutterMode m;
+    if (first || !followed_by_rayleigh(in, l, rm, shape, m))
+        m = matched_mode(eigen_of(in, pencil_z(l, rm)), start, shape, first, lam / lam0);
+    return m;
+}
+
+// The carry's bound: how far the held phases' move along the series (from
+// their last exact lam to lam) moves the frequency lam0 Re sqrt(1 + p) of the
+// mode m of a pass on the phases used: the mode again with those phases not
+// moved. The carry errs by the series' slope error times the same move, so
+// this bounds it wherever that slope is within 100 % of Smith's.
+double carry_bound(const Case& c, const std::vector<double>& support, const FlutterMode& start,
+                   double dfr, double lam, std::vector<PhaseResult> used, const ExactPhases& last,
+                   const std::vector<char>& held, const FlutterMode& m)
+{
+    for (std::size_t r = 0; r < held.size(); ++r)
+        if (held[r]) used[r] = last.at[r];
+    const FlutterMode h = pass_mode(c, support, start, dfr, lam, c.rfreq, &used,
+                                    std::vector<char>(c.nblade, 0), m.shape, false, nullptr);
+    return c.rfreq * std::fabs(std::sqrt(1.0 + h.p).real() - std::sqrt(1.0 + m.p).real());
+}
+
 // One stage of consistent_mode: passes from lam (the search rf so far, the
 // shape to match; by_frequency: the first pass matches by frequency within
 // the start's nodal diameter instead) until lam settles to pk_tolerance;
@@ -140,42 +226,57 @@ namespace {
 FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
                          const FlutterMode& start, double damping_frequency_ratio,
                          const std::vector<PhaseResult>* reuse, const ScreenCoefficients* guide,
-                         double& lam, std::vector<cplx>& shape, PkRoot& rf, bool by_frequency)
+                         const ScreenCoefficients* carry, double& lam, std::vector<cplx>& shape,
+                         PkRoot& rf, bool by_frequency)
 {
     const bool strips = c.iblade == 3;
     const bool skip = can_reuse(c, start, reuse);
     std::vector<double> weight = start.harmonics;
     const double lam0 = strips ? 1.0 : c.rfreq;
+    ExactPhases last;
+    if (!carry || guide || !skip) carry = nullptr;
+    if (carry) last = ExactPhases{*reuse, std::vector<double>(c.nblade, 0.0)};
+    bool redo = false;  // the pass again, every phase exact: the carry's check failed
     for (int it = 1; it <= pk_max_iterations; ++it) {
-        std::vector<char> fresh(c.nblade, 1);
+        std::vector<char> fresh(c.nblade, 1), held(c.nblade, 0);
         for (std::size_t r = 0; skip && r < weight.size(); ++r)
             fresh[r] = weight[r] > pk_phase_floor;
-        std::vector<PhaseResult> guided;
+        std::vector<PhaseResult> base, used;
         if (guide) {
-            guided = screen_phases(*guide, *reuse, lam, lam0);
+            base = screen_phases(*guide, *reuse, lam, lam0);
             for (int r = 0; r < c.nblade; ++r)
                 fresh[r] = fresh[r] && guide->phase[r].panels.empty();
+        } else if (carry && !redo) {
+            base = carried_phases(*carry, last, *reuse, weight, lam, lam0, true, fresh, held);
         }
-        const FlutterInput in = pk_input(c, support, lam, damping_frequency_ratio,
-                                         guide      ? &guided
-                                             : skip ? reuse
-                                                    : nullptr,
-                                         fresh);
-        std::vector<cplx> l, rm;  // the pair behind Z; Z only for a full eigensolve
-        pk_pencil(in, lam0, l, rm);
-        const bool first = it == 1 && by_frequency;
-        FlutterMode m;
-        const bool quick = !first && followed_by_rayleigh(in, l, rm, shape, m);
-        if (!quick)
-            m = matched_mode(eigen_of(in, pencil_z(l, rm)), start, shape, first, lam / lam0);
+        const bool carried = std::find(held.begin(), held.end(), 1) != held.end();
+        redo = false;
+        FlutterMode m = pass_mode(c, support, start, damping_frequency_ratio, lam, lam0,
+                                  !base.empty() ? &base
+                                      : skip    ? reuse
+                                                : nullptr,
+                                  fresh, shape, it == 1 && by_frequency, &used);
         const double next = lam0 * std::sqrt(1.0 + m.p).real();
         if (!std::isfinite(next) || !(next > 0.0))
             throw NumericalFailure("IPK = 1: a mode's frequency is not positive");
+        for (int r = 0; carry && r < c.nblade; ++r)
+            if (fresh[r]) {
+                last.at[r] = used[r];
+                last.lam[r] = lam;
+            }
         shape = m.shape;
         if (skip && m.harmonics.size() == weight.size())
             for (std::size_t r = 0; r < weight.size(); ++r)
                 weight[r] = std::max(start.harmonics[r], m.harmonics[r]);
         if (std::fabs(next - lam) <= pk_tolerance * lam) {
+            if (carried &&
+                std::fabs(next - lam) +
+                        carry_bound(c, support, start, damping_frequency_ratio, lam, used, last,
+                                    held, m) >
+                    pk_tolerance * lam) {
+                redo = true;
+                continue;
+            }
             rf.slope = rf.evaluated && lam != rf.lam_prev
                 ? (next - lam - rf.f_prev) / (lam - rf.lam_prev)
                 : 0.0;
@@ -252,8 +353,8 @@ FlutterMode least_stable_on_branch(const Case& c, const std::vector<double>& sup
         double lam = a - fa * (b - a) / (fb - fa);
         std::vector<cplx> shape = found.shape;
         try {
-            const FlutterMode x =
-                follow_stage(c, support, found, dfr, reuse, nullptr, lam, shape, rf, false);
+            const FlutterMode x = follow_stage(c, support, found, dfr, reuse, nullptr, nullptr, lam,
+                                               shape, rf, false);
             if (x.p.imag() < best.p.imag()) best = x;
         } catch (const NumericalFailure&) {}  // a jump across the crossing: no fixed point
     }
@@ -288,8 +389,8 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
         std::vector<cplx> sg = shape;
         PkRoot rg = rf;
         try {
-            follow_stage(c, support, start, damping_frequency_ratio, reuse, guide, lg, sg, rg,
-                         true);
+            follow_stage(c, support, start, damping_frequency_ratio, reuse, guide, nullptr, lg, sg,
+                         rg, true);
             lam = lg;
             shape = sg;
             rf = PkRoot();
@@ -299,228 +400,9 @@ FlutterMode consistent_mode(const Case& c, const std::vector<double>& support,
         } catch (const NumericalFailure&) {}
     }
     const FlutterMode found = follow_stage(c, support, start, damping_frequency_ratio, reuse,
-                                           nullptr, lam, shape, rf, by_frequency);
+                                           nullptr, guided ? guide : nullptr, lam, shape, rf,
+                                           by_frequency);
     return least_stable_on_branch(c, support, start, damping_frequency_ratio, reuse, found);
-}
-
-LeCoefficients screen_node(const Case& c, double beta, double lam)
-{
-    Cascade cascade = case_cascade(c);
-    cascade.reduced_frequency = lam;
-    SmithOptions options = case_smith_options(c);
-    options.atol = std::max(c.atol, pk_screen_atol);
-    options.fit_tol = pk_screen_fit;
-    try {
-        return smith_coefficients(cascade, beta, options).c;
-    } catch (const NumericalFailure&) {
-        options.fit_tol = 0.0;
-        return smith_coefficients(cascade, beta, options).c;
-    }
-}
-
-ScreenCoefficients screen_coefficients(const Case& c, const std::vector<FlutterMode>& modes,
-                                       const std::vector<PhaseResult>& phases)
-{
-    const double lam0 = c.rfreq;
-    std::vector<double> lo(c.nblade, 1.0), hi(c.nblade, 1.0);  // in w
-    std::vector<int> present(c.nblade, 0);
-    for (const FlutterMode& m : modes) {
-        const double w = std::sqrt(1.0 + m.p).real();
-        for (int r = 0; r < c.nblade; ++r)
-            if (!can_reuse(c, m, &phases) || m.harmonics[r] > pk_phase_floor) {
-                lo[r] = std::min(lo[r], w);
-                hi[r] = std::max(hi[r], w);
-                ++present[r];
-            }
-    }
-    ScreenCoefficients out;
-    out.phase.resize(c.nblade);
-    // The crossings on the bands and on their mirror images about w = 1.
-    const double low = (1.0 - pk_screen_margin) * *std::min_element(lo.begin(), lo.end());
-    const double high = (1.0 + pk_screen_margin) * *std::max_element(hi.begin(), hi.end());
-    const double floor = std::max(0.5 * low, std::min(low, 2.0 - high));
-    const std::vector<std::vector<double>> crossings =
-        phase_resonance_crossings(c, floor, std::max(high, 2.0 - low));
-    SeriesRule rule;
-    rule.start = pk_screen_start;
-    rule.tolerance = pk_screen_tolerance;
-    rule.max_intervals = pk_screen_max_intervals;
-    rule.branch_band_ends = false;
-    for (int r = 0; r < c.nblade; ++r) {
-        if (present[r] <= pk_screen_exact_modes || !(hi[r] > lo[r])) continue;
-        const double width = hi[r] - lo[r];
-        if (lo[r] < 1.0) lo[r] -= pk_screen_margin * width;
-        if (hi[r] > 1.0) hi[r] += pk_screen_margin * width;
-        std::vector<double> inner;
-        for (double w : crossings[r])
-            if (w > lo[r] * (1.0 + 1e-9) && w < hi[r] * (1.0 - 1e-9)) inner.push_back(w);
-        if (inner.empty() && lo[r] < 1.0 && hi[r] > 1.0) {
-            // One panel: centred on w = 1 if no crossing enters it, so that
-            // the report form's coefficients are every level's middle node.
-            const double d = std::max(1.0 - lo[r], hi[r] - 1.0);
-            bool clear = 1.0 - d >= floor;
-            for (double w : crossings[r]) clear = clear && !(w > 1.0 - d && w < 1.0 + d);
-            if (clear) {
-                lo[r] = 1.0 - d;
-                hi[r] = 1.0 + d;
-            }
-        }
-        // The phase's sets so far, w = 1 the report form's: a crossing between
-        // two panels is a node of both (the same w to the bit: panel_node).
-        std::vector<std::pair<double, LeCoefficients>> done{{1.0, phases[r].smith.c}};
-        auto coefficients = [&](double w) {
-            auto known =
-                std::find_if(done.begin(), done.end(), [w](const auto& d) { return d.first == w; });
-            if (known == done.end()) {
-                done.emplace_back(w, screen_node(c, phases[r].beta, w * lam0));
-                ++out.smith_phases;
-                known = done.end() - 1;
-            }
-            const LeCoefficients& le = known->second;
-            return std::vector<cplx>{le.cfa, le.cma, le.cfq, le.cmq};
-        };
-        const TermLoads t =
-            term_series(coefficients, inner, r, lo[r], hi[r], rule, 1, out.phase[r]);
-        out.bound = std::max(out.bound, t.bound);
-    }
-    return out;
-}
-
-std::vector<PhaseResult> screen_phases(const ScreenCoefficients& s,
-                                       const std::vector<PhaseResult>& phases, double lam,
-                                       double lam0)
-{
-    std::vector<PhaseResult> out = phases;
-    std::vector<cplx> v;
-    for (std::size_t r = 0; r < out.size(); ++r) {
-        if (s.phase[r].panels.empty()) continue;
-        series_at(s.phase[r], lam / lam0, v);
-        out[r].smith.c = LeCoefficients{v[0], v[1], v[2], v[3]};
-    }
-    return out;
-}
-
-namespace {
-
-// A mode in the screen: its next lam, its vector, its secant search (the
-// last evaluation, for the group correction), its estimate of p.
-struct ScreenTrack {
-    double lam = 0.0;
-    std::vector<cplx> y;
-    PkRoot root;
-    cplx p;
-    bool open = true;
-};
-
-// One screen pass over the open modes (order: ascending lam): the groups' Z,
-// each mode's eigenvalue by Rayleigh-quotient iteration from its vector,
-// carried from the group's lam to its own along the secant through its last
-// evaluation (lam_prev, p_prev); then its next lam (pk_next_lam) or, within
-// pk_screen_settle, closed.
-void screen_pass(const Case& c, const std::vector<double>& support,
-                 const std::vector<FlutterMode>& modes, const std::vector<PhaseResult>& phases,
-                 const ScreenCoefficients& coefficients, double damping_frequency_ratio,
-                 double width, std::vector<std::size_t>& order, std::vector<ScreenTrack>& t,
-                 int& passes)
-{
-    const double lam0 = c.iblade == 3 ? 1.0 : c.rfreq;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return t[a].lam < t[b].lam; });
-    for (std::size_t g = 0; g < order.size();) {
-        std::size_t e = g + 1;
-        while (e < order.size() && t[order[e]].lam <= t[order[g]].lam * (1.0 + width)) ++e;
-        bool reuse = true;
-        std::vector<char> fresh(c.nblade, 0);
-        for (std::size_t k = g; k < e; ++k) {
-            const FlutterMode& m = modes[order[k]];
-            reuse = reuse && can_reuse(c, m, &phases);
-            for (std::size_t r = 0; reuse && r < fresh.size(); ++r)
-                fresh[r] = fresh[r] || m.harmonics[r] > pk_phase_floor;
-        }
-        const double at = 0.5 * (t[order[g]].lam + t[order[e - 1]].lam);
-        const bool series = !coefficients.phase.empty();
-        if (series)  // the interpolated phases are not recomputed
-            for (int r = 0; r < c.nblade; ++r)
-                fresh[r] = coefficients.phase[r].panels.empty() && (!reuse || fresh[r]);
-        const std::vector<PhaseResult> at_lam =
-            series ? screen_phases(coefficients, phases, at, lam0) : std::vector<PhaseResult>();
-        const FlutterInput in = pk_input(c, support, at, damping_frequency_ratio,
-                                         series      ? &at_lam
-                                             : reuse ? &phases
-                                                     : nullptr,
-                                         fresh);
-        std::vector<cplx> l, rm;  // the pair behind Z; Z itself is not formed
-        pk_pencil(in, lam0, l, rm);
-        ++passes;
-        for (std::size_t k = g; k < e; ++k) {
-            ScreenTrack& m = t[order[k]];
-            const cplx rho = rayleigh_eigenvalue(static_cast<int>(m.y.size()), rm, l, m.y,
-                                                 pk_screen_residual, pk_screen_steps);
-            const cplx pg = 1.0 / rho - 1.0;  // Z y = y / Omega^2, 1 + p = Omega^2
-            const double d = m.lam - at, span = at - m.root.lam_prev;
-            m.p = d == 0.0 || span == 0.0 ? pg : pg + d * (pg - m.p) / span;
-            const double next = lam0 * std::sqrt(1.0 + m.p).real();
-            if (!std::isfinite(next) || !(next > 0.0))
-                throw NumericalFailure("IPK = 1 screen: a mode's frequency is not positive");
-            if (std::fabs(next - m.lam) <= pk_screen_settle * m.lam) {
-                m.open = false;
-                continue;
-            }
-            try {
-                m.lam = pk_next_lam(m.root, m.lam, next - m.lam);
-            } catch (const NumericalFailure&) {
-                m.open = false;  // its lam jumps: no fixed point; the estimate stays
-            }
-        }
-        g = e;
-    }
-    order.erase(
-        std::remove_if(order.begin(), order.end(), [&](std::size_t j) { return !t[j].open; }),
-        order.end());
-}
-
-}  // namespace
-
-// In:  the case, its support, the report form's modes (with shapes and
-//      harmonics) and phases (reuse, may be empty).
-// Out: every mode's p after a loose p-k iteration (screen_pass): at most
-//      pk_screen_passes passes, a mode closed once its lam moves by at most
-//      pk_screen_settle relative.
-PkScreen screen_modes(const Case& c, const std::vector<double>& support,
-                      const std::vector<FlutterMode>& modes, const std::vector<PhaseResult>& phases,
-                      double damping_frequency_ratio, double width, bool interpolate,
-                      const ScreenCoefficients* given)
-{
-    const double lam0 = c.iblade == 3 ? 1.0 : c.rfreq;
-    const std::size_t n = modes.size();
-    std::vector<ScreenTrack> t(n);
-    std::vector<std::size_t> order(n);
-    for (std::size_t j = 0; j < n; ++j) {
-        t[j].lam = lam0 * std::sqrt(1.0 + modes[j].p).real();
-        if (!std::isfinite(t[j].lam) || !(t[j].lam > 0.0) || modes[j].shape.size() != n)
-            throw NumericalFailure(
-                "IPK = 1 screen: a mode's frequency is not positive or its "
-                "vector is missing");
-        t[j].y = modes[j].shape;
-        t[j].p = modes[j].p;
-        t[j].root.lam_prev = lam0;
-        t[j].root.f_prev = t[j].lam - lam0;
-        order[j] = j;
-    }
-    PkScreen out;
-    ScreenCoefficients coefficients;
-    if (given)
-        coefficients = *given;
-    else if (interpolate && c.iblade != 3 && phases.size() == static_cast<std::size_t>(c.nblade))
-        coefficients = screen_coefficients(c, modes, phases);
-    out.smith_phases = coefficients.smith_phases;
-    out.bound = coefficients.bound;
-    for (int pass = 0; pass < pk_screen_passes && !order.empty(); ++pass)
-        screen_pass(c, support, modes, phases, coefficients, damping_frequency_ratio, width, order,
-                    t, out.passes);
-    out.p.resize(n);
-    for (std::size_t j = 0; j < n; ++j) out.p[j] = t[j].p;
-    return out;
 }
 
 bool pk_follows_every_mode(const Case& c)

@@ -251,6 +251,36 @@ TEST(PkScreen, MistunedTp125LeastStableAsNpk0)
     EXPECT_EQ(consistent, 1);
 }
 
+// Expected: with converged coefficients (the benchmark's case) the mistuned
+// TP125 deck's followed mode settles in two exact passes, the second
+// recomputing only the phases whose harmonic exceeds pk_carry_harmonic (16
+// of 38; the other 22 carried from the first pass along the series' slope,
+// a step of 4.7e-8 in lam), and is still a fixed point of Smith's
+// coefficients: rebuilt from scratch at its lam (every phase computed), the
+// eigenproblem has m.p among its eigenvalues and lam0 Re sqrt(1 + p) = lam
+// within pk_tolerance lam, what the carry's bound promises. 1e-12 for p: the
+// bound of the carry, 1.8e-12 in lam here, times |dp/dlam| below 1 (the
+// difference measured: 5e-15, printed).
+TEST(PkScreen, CarriedConfirmingPassIsAFixedPointOfSmithsCoefficients)
+{
+    Case c = reference_pk_case("fig13_tp125_mistuned.nml", 1, 1);
+    c.iconv = 1;
+    const CaseResult r = analyse_case(c);
+    const FlutterMode& m = r.eigen.modes.front();
+    ASSERT_EQ(m.pk_iterations, 2);
+    Case s = c;
+    s.rfreq = m.rfreq_mode;
+    const FlutterInput in = flutter_input(s, case_phases(s), r.support, 1.0);
+    const FlutterResult exact = eigen_of(in, assemble_z_pk(in, c.rfreq));
+    const FlutterMode* best = &exact.modes.front();
+    for (const FlutterMode& x : exact.modes)
+        if (std::abs(x.p - m.p) < std::abs(best->p - m.p)) best = &x;
+    EXPECT_LT(std::abs(best->p - m.p), 1e-12);
+    const double lam = m.rfreq_mode;
+    EXPECT_LE(std::fabs(c.rfreq * std::sqrt(1.0 + best->p).real() - lam), pk_tolerance * lam);
+    std::printf("  carried against exact coefficients: |dp| %.1e\n", std::abs(best->p - m.p));
+}
+
 // Expected: on the mistuned TP125 deck a phase with no crossing near its band
 // has the band centred on w = 1 (lo + hi = 2), so w = 1 is the middle node of
 // its Lobatto levels and the series there returns the report form's
