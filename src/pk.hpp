@@ -38,7 +38,7 @@ constexpr double pk_carry_harmonic = 0.02;
 // (relative) of each other share one matrix; each mode's eigenvalue by
 // Rayleigh-quotient iteration on the pair behind Z (R y = rho L y,
 // pk_pencil), stopped at a residual |R y - rho L y| of pk_screen_residual
-// |R|_F or after pk_screen_steps solves.
+// |R|_F or after pk_screen_steps factorisations of R - rho L.
 constexpr double pk_screen_settle = 1e-3;
 constexpr int pk_screen_passes = 10;
 constexpr double pk_screen_width = 3e-3;
