@@ -275,10 +275,11 @@ TEST(PkScreen, CarriedConfirmingPassIsAFixedPointOfSmithsCoefficients)
     const FlutterMode* best = &exact.modes.front();
     for (const FlutterMode& x : exact.modes)
         if (std::abs(x.p - m.p) < std::abs(best->p - m.p)) best = &x;
-    EXPECT_LT(std::abs(best->p - m.p), 1e-12);
+    const double dp = std::abs(best->p - m.p);
+    EXPECT_LT(dp, 1e-12);
     const double lam = m.rfreq_mode;
     EXPECT_LE(std::fabs(c.rfreq * std::sqrt(1.0 + best->p).real() - lam), pk_tolerance * lam);
-    std::printf("  carried against exact coefficients: |dp| %.1e\n", std::abs(best->p - m.p));
+    std::printf("  carried against exact coefficients: |dp| %.1e\n", dp);
 }
 
 // Expected: on the mistuned TP125 deck a phase with no crossing near its band
