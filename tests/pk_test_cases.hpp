@@ -1,7 +1,9 @@
 // Cases the p-k tests share (tests/test_pk.cpp, tests/test_pk_screen.cpp).
 #pragma once
 
+#include "analysis.hpp"
 #include "deck.hpp"
+#include "flutter.hpp"
 #include "tp125_deck.hpp"
 
 #include <cmath>
@@ -47,6 +49,24 @@ inline Case reference_pk_case(const std::string& deck, int index, int npk)
     c.ipk = 1;
     c.npk = npk;
     return c;
+}
+
+// The p-k eigenproblem of c (RFREQ = lam0) rebuilt from scratch at the lam
+// of a consistent mode m (every phase computed, the support given), and in
+// nearest the index of its eigenvalue nearest m.p.
+inline mistflut::FlutterResult rebuilt_at_own_lam(const Case& c, const std::vector<double>& support,
+                                                  const mistflut::FlutterMode& m,
+                                                  std::size_t& nearest)
+{
+    Case s = c;
+    s.rfreq = m.rfreq_mode;
+    const mistflut::FlutterInput in =
+        mistflut::flutter_input(s, mistflut::case_phases(s), support, 1.0);
+    mistflut::FlutterResult e = mistflut::eigen_of(in, mistflut::assemble_z_pk(in, c.rfreq));
+    nearest = 0;
+    for (std::size_t j = 1; j < e.modes.size(); ++j)
+        if (std::abs(e.modes[j].p - m.p) < std::abs(e.modes[nearest].p - m.p)) nearest = j;
+    return e;
 }
 
 }  // namespace

@@ -109,13 +109,8 @@ TEST(PkMethod, ConsistentModeIsTheEigensolvesMode)
     const CaseResult r = analyse_case(c);
     const FlutterMode& m = r.eigen.modes.front();
     ASSERT_GT(m.pk_iterations, 0);
-    Case s = c;
-    s.rfreq = m.rfreq_mode;
-    const FlutterInput in = flutter_input(s, case_phases(s), r.support, 1.0);
-    const FlutterResult e = eigen_of(in, assemble_z_pk(in, c.rfreq));
     std::size_t best = 0;
-    for (std::size_t j = 1; j < e.modes.size(); ++j)
-        if (std::abs(e.modes[j].p - m.p) < std::abs(e.modes[best].p - m.p)) best = j;
+    const FlutterResult e = rebuilt_at_own_lam(c, r.support, m, best);
     const FlutterMode& x = e.modes[best];
     ASSERT_EQ(m.share.size(), 2u);
     ASSERT_EQ(x.share.size(), 2u);

@@ -268,17 +268,13 @@ TEST(PkScreen, CarriedConfirmingPassIsAFixedPointOfSmithsCoefficients)
     const CaseResult r = analyse_case(c);
     const FlutterMode& m = r.eigen.modes.front();
     ASSERT_EQ(m.pk_iterations, 2);
-    Case s = c;
-    s.rfreq = m.rfreq_mode;
-    const FlutterInput in = flutter_input(s, case_phases(s), r.support, 1.0);
-    const FlutterResult exact = eigen_of(in, assemble_z_pk(in, c.rfreq));
-    const FlutterMode* best = &exact.modes.front();
-    for (const FlutterMode& x : exact.modes)
-        if (std::abs(x.p - m.p) < std::abs(best->p - m.p)) best = &x;
-    const double dp = std::abs(best->p - m.p);
+    std::size_t k = 0;
+    const FlutterResult exact = rebuilt_at_own_lam(c, r.support, m, k);
+    const cplx p = exact.modes[k].p;
+    const double dp = std::abs(p - m.p);
     EXPECT_LT(dp, 1e-12);
     const double lam = m.rfreq_mode;
-    EXPECT_LE(std::fabs(c.rfreq * std::sqrt(1.0 + best->p).real() - lam), pk_tolerance * lam);
+    EXPECT_LE(std::fabs(c.rfreq * std::sqrt(1.0 + p).real() - lam), pk_tolerance * lam);
     std::printf("  carried against exact coefficients: |dp| %.1e\n", dp);
 }
 
