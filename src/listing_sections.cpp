@@ -307,6 +307,33 @@ std::string ring_section(const Case& c, const CaseResult& r)
     return s;
 }
 
+// A note under the eigenvalue table when eigenvalues coincide (nu within
+// 1e-9 of max(1, largest |nu|)): any combination of their modes is a mode, so
+// the shapes listed and their ND are one choice (a tuned row without
+// aerodynamics: standing waves of +ND and -ND; identical blades not coupled:
+// any mix of them). No digits in its text (listcmp compares numbers).
+std::string coincidence_note(const std::vector<FlutterMode>& modes)
+{
+    double scale = 1.0;
+    for (const FlutterMode& m : modes) scale = std::max(scale, std::abs(m.nu));
+    std::vector<char> shared(modes.size(), 0);
+    for (std::size_t i = 0; i < modes.size(); ++i)
+        for (std::size_t j = i + 1; j < modes.size(); ++j)
+            if (std::abs(modes[i].nu - modes[j].nu) <= 1e-9 * scale) shared[i] = shared[j] = 1;
+    const auto count = std::count(shared.begin(), shared.end(), 1);
+    if (count == 0) return "";
+    if (count == static_cast<long>(modes.size()) && modes.size() > 2 &&
+        std::abs(modes.front().nu - modes.back().nu) <= 1e-9 * scale)
+        return "  ALL EIGENVALUES COINCIDE: ANY SHAPE IS A MODE, SO THE SHAPES AND THE ND LISTED "
+               "ARE"
+               " ONE CHOICE, NOT A PROPERTY OF THE ROTOR.\n";
+    return "  ROWS WITH THE SAME NU ARE ONE EIGENVALUE OF SEVERAL MODES (A TUNED ROW'S STANDING "
+           "WAVES"
+           " OF +ND AND -ND, OR\n  IDENTICAL BLADES NOT COUPLED): ANY COMBINATION OF THEM IS A "
+           "MODE, SO"
+           " THEIR SHAPES AND ND ARE ONE CHOICE.\n";
+}
+
 std::string eigen_section(const Case& c, const CaseResult& r)
 {
     const int n = c.nblade;
@@ -328,6 +355,7 @@ std::string eigen_section(const Case& c, const CaseResult& r)
             m.stable ? "STABLE" : "FLUTTER", m.nd, share_columns(c, m).c_str(),
             pk_columns(c, m).c_str());
     }
+    s += coincidence_note(modes);
     if (c.ivec > 0) {
         const std::size_t shown = c.ivec == 1 ? std::min<std::size_t>(1, modes.size())
                                               : modes.size();

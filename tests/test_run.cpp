@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <dirent.h>
 #include <fstream>
@@ -515,4 +516,60 @@ TEST(Listing, BannerNamesTheModelsTheCasesUse)
     EXPECT_EQ(own.find("SMITH"), std::string::npos) << own;
     std::istringstream lines(mixed + own);
     for (std::string line; std::getline(lines, line);) EXPECT_LE(line.size(), 132u) << line;
+}
+
+// Expected: the eigenvalue table says when eigenvalues coincide, from closed
+// forms: identical uncoupled blades (IAERO = 0, IMECH = 0) have every nu = 0;
+// the tuned ring of the report's Fig. 1, without aerodynamics, has nu_r
+// proportional to its support's circulant eigenvalue s_r = sum_l a(1, l)
+// cos(2 pi r (l - 1)/N) (symmetric, so s_r = s_(N-r): pairs of +ND and -ND),
+// so the rows that share their nu are those whose s_r another r shares,
+// counted here from the support (1e-9 relative, the note's threshold; all 12
+// here: ND 0 and ND 6 both have s = 0 as well); the mistuned TP125 deck's
+// eigenvalues are all distinct, and its table has no such note.
+TEST(Listing, CoincidingEigenvaluesAreNoted)
+{
+    Case lone;
+    lone.title = "UNCOUPLED";
+    lone.nblade = 4;
+    lone.fref_hz = 1000.0;
+    lone.iaero = 0;
+    lone.gamma.assign(4, 0.0);
+    lone.dpi.assign(4, 0.0);
+    lone.jrat.assign(4, 1.0);
+    const std::string all = case_listing(lone, analyse_case(lone));
+    EXPECT_NE(all.find("ALL EIGENVALUES COINCIDE"), std::string::npos);
+    const std::string dir = std::string(MF_SOURCE_DIR) + "/reference_cases/";
+    const Case ring = read_deck(slurp(dir + "fig01_ring12.nml"), "fig01", 1).at(0);
+    const CaseResult rr = analyse_case(ring);
+    const int n = ring.nblade;
+    std::vector<double> s(n, 0.0);
+    double big = 0.0;
+    for (int r = 0; r < n; ++r) {
+        for (int l = 0; l < n; ++l) s[r] += rr.support[l] * std::cos(2.0 * pi * r * l / n);
+        big = std::max(big, std::fabs(s[r]));
+    }
+    int expected = 0, paired = 0;
+    for (int r = 0; r < n; ++r)
+        for (int q = 0; q < n; ++q)
+            if (q != r && std::fabs(s[r] - s[q]) <= 1e-9 * big) {
+                ++expected;
+                break;
+            }
+    double scale = 1.0;
+    for (const FlutterMode& a : rr.eigen.modes) scale = std::max(scale, std::abs(a.nu));
+    for (const FlutterMode& a : rr.eigen.modes) {
+        int same = 0;
+        for (const FlutterMode& b : rr.eigen.modes) same += std::abs(a.nu - b.nu) <= 1e-9 * scale;
+        paired += same >= 2;
+    }
+    EXPECT_EQ(paired, expected);
+    EXPECT_GE(expected, 10);
+    const std::string pairs = case_listing(ring, rr);
+    EXPECT_NE(pairs.find("ROWS WITH THE SAME NU ARE ONE EIGENVALUE"), std::string::npos);
+    EXPECT_EQ(pairs.find("ALL EIGENVALUES COINCIDE"), std::string::npos);
+    const Case mistuned = read_deck(slurp(dir + "fig13_tp125_mistuned.nml"), "fig13", 1).at(0);
+    const std::string none = case_listing(mistuned, analyse_case(mistuned));
+    EXPECT_EQ(none.find("ONE EIGENVALUE OF SEVERAL MODES"), std::string::npos);
+    EXPECT_EQ(none.find("ALL EIGENVALUES COINCIDE"), std::string::npos);
 }
