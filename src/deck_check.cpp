@@ -20,40 +20,13 @@ namespace mistflut {
 
 namespace deck_detail {
 
-namespace {
-
-// Whether b repeats a: the next element of the same array with the same
-// value at the same place (a repeat count, DPI = 38*-0.01).
-bool repeats(const GivenValue& a, const GivenValue& b)
-{
-    return b.name == a.name && b.k == a.k + 1 && b.l == a.l && a.k > 0 &&
-        b.value.pos.line == a.value.pos.line && b.value.pos.col == a.value.pos.col &&
-        b.value.type == a.value.type && value_text(b.value) == value_text(a.value);
-}
-
-}  // namespace
-
-// A rejected run of repeats is one error naming its elements, "DPI(1..38) =
-// -0.01 is out of range", not one per element.
 void Builder::check_each()
 {
     const std::vector<GivenValue>& given = in_.given;
     for (std::size_t i = 0, e = 0; i < given.size(); i = e) {
-        for (e = i + 1; e < given.size() && repeats(given[e - 1], given[e]);) ++e;
-        const GivenValue& g = given[i];
-        Violations one;
-        if (check_value(g, one)) continue;
+        if (check_run(given, i, e, bad_)) continue;
         for (std::size_t j = i; j < e; ++j) rejected_.insert(&given[j]);
-        given_bad_.insert(g.name);
-        const DeckVariable* dv = find_deck_variable(g.name);
-        const std::string first = dv ? element_name(*dv, g.k, g.l) : g.name;
-        for (const nml::Error& x : one.list) {
-            std::string m = x.message;
-            if (e - i > 1 && m.compare(0, first.size(), first) == 0)
-                m = g.name + "(" + std::to_string(g.k) + ".." + std::to_string(given[e - 1].k) +
-                    (g.l ? "," + std::to_string(g.l) : "") + ")" + m.substr(first.size());
-            bad_.add(x.pos, m);
-        }
+        given_bad_.insert(given[i].name);
     }
 }
 

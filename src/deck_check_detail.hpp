@@ -36,6 +36,13 @@ struct Violations {
 // Check A for one value; false when it is rejected (the violation added to bad).
 bool check_value(const GivenValue& g, Violations& bad);
 
+// Check A for the run of values from given[i] that repeat it (the next
+// elements of one array with the same value at the same place: a repeat
+// count, DPI = 38*-0.01), its end in e: false when rejected, the run one
+// violation naming its elements ("DPI(1..38) = -0.01 is out of range").
+bool check_run(const std::vector<GivenValue>& given, std::size_t i, std::size_t& e,
+               Violations& bad);
+
 // Whether the table's rule "required if ON=v", "ON>v" or "ON in a,b" holds
 // for ON = value.
 bool required_now(const char* rule, const std::string& on, long long value);

@@ -87,6 +87,36 @@ bool check_value(const GivenValue& g, Violations& bad)
     return false;
 }
 
+namespace {
+
+// Whether b repeats a (check_run).
+bool repeats(const GivenValue& a, const GivenValue& b)
+{
+    return b.name == a.name && b.k == a.k + 1 && b.l == a.l && a.k > 0 &&
+        b.value.pos.line == a.value.pos.line && b.value.pos.col == a.value.pos.col &&
+        b.value.type == a.value.type && value_text(b.value) == value_text(a.value);
+}
+
+}  // namespace
+
+bool check_run(const std::vector<GivenValue>& given, std::size_t i, std::size_t& e, Violations& bad)
+{
+    for (e = i + 1; e < given.size() && repeats(given[e - 1], given[e]);) ++e;
+    const GivenValue& g = given[i];
+    Violations one;
+    if (check_value(g, one)) return true;
+    const DeckVariable* dv = find_deck_variable(g.name);
+    const std::string first = dv ? element_name(*dv, g.k, g.l) : g.name;
+    for (const nml::Error& x : one.list) {
+        std::string m = x.message;
+        if (e - i > 1 && m.compare(0, first.size(), first) == 0)
+            m = g.name + "(" + std::to_string(g.k) + ".." + std::to_string(given[e - 1].k) +
+                (g.l ? "," + std::to_string(g.l) : "") + ")" + m.substr(first.size());
+        bad.add(x.pos, m);
+    }
+    return false;
+}
+
 bool required_now(const char* rule, const std::string& on, long long value)
 {
     const std::string head = "required if ", r = rule;
