@@ -379,10 +379,11 @@ std::vector<cplx> pencil_z(const std::vector<cplx>& l, const std::vector<cplx>& 
 
 namespace {
 
-// out = m y for the n x n row-major m, in real arithmetic: the same
-// operations, in the same order, as std::complex's products and sums,
-// without their checks for infinite parts (a NaN or an infinity reaches the
-// vector norm check of the next step).
+// out = m y for the n x n row-major m, in real arithmetic: the operations, in
+// the order, of std::complex's products and sums at the project's flags
+// (-ffp-contract=off; a build that fuses them, as -march=native may, differs
+// in the last bits), without their checks for infinite parts (a NaN or an
+// infinity reaches the vector norm check of the next step).
 void times_vector(std::size_t n, const std::vector<cplx>& m, const std::vector<cplx>& y,
                   std::vector<cplx>& out)
 {
@@ -434,11 +435,12 @@ cplx rayleigh_eigenvalue(int n, const std::vector<cplx>& r, const std::vector<cp
         for (std::size_t i = 0; i < nn; ++i) res += std::norm(ry[i] - rho * ly[i]);
         res = std::sqrt(res);
         if (res <= residual * rf) return rho;
-        if (factored == max_steps || step == 4 * max_steps) {
+        const bool refactor = factored == 0 || res > 0.1 * res_prev;
+        if ((refactor && factored == max_steps) || step == 4 * max_steps) {
             if (converged) *converged = false;
             return rho;
         }
-        if (factored == 0 || res > 0.1 * res_prev) {
+        if (refactor) {
             for (std::size_t i = 0; i < nn; ++i)  // column-major R - rho L
                 for (std::size_t k = 0; k < nn; ++k)
                     lu.a[i + k * nn] = r[i * nn + k] - rho * l[i * nn + k];

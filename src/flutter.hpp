@@ -46,6 +46,7 @@ struct FlutterMode {
     // family), kept for every eigenvalue whose vector was computed.
     std::vector<double> share;
     int pk_iterations = 0;    // IPK = 1: iterations that made it consistent (0: report form)
+    int pk_carried = 0;       // IPK = 1: coefficient sets its exact passes carried, not computed
     double rfreq_mode = 0.0;  // IPK = 1: the lam of its coefficients, RFREQ Re sqrt(1+p)
 };
 

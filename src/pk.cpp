@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -106,6 +107,57 @@ FlutterMode matched_mode(const FlutterResult& res, const FlutterMode& start,
     return res.modes[best];
 }
 
+// The exact passes' carry (follow_stage with the screen's series): for each
+// phase the last coefficients computed exactly and their lam (0: none yet).
+struct ExactPhases {
+    std::vector<PhaseResult> at;
+    std::vector<double> lam;
+};
+
+// Whether phase r's series may carry its coefficients from w_from to w_to:
+// both in one panel and neither within 1e-6 of its width of a branch end (an
+// acoustic resonance crossing, where the coefficients have a square root).
+bool carriable(const PiecewiseSeries& s, double w_from, double w_to)
+{
+    for (const ChebyshevSeries& p : s.panels) {
+        const double near = 1e-6 * (p.hi - p.lo);
+        auto inside = [&](double w) {
+            return w >= p.lo + (p.branch_lo ? near : 0.0) && w <= p.hi - (p.branch_hi ? near : 0.0);
+        };
+        if (inside(w_from) && inside(w_to)) return true;
+    }
+    return false;
+}
+
+// The phases of an exact pass at lam with the series: a phase that fresh asks
+// for, whose harmonic (weight) is at most pk_carry_harmonic and whose series
+// is carriable from its last exact lam to lam, takes those coefficients plus
+// the series' change between the two, S(lam) - S(lam_last), instead of a new
+// set (held[r] = 1, fresh[r] cleared); the others as base and fresh give.
+std::vector<PhaseResult> carried_phases(const ScreenCoefficients& series, const ExactPhases& last,
+                                        const std::vector<PhaseResult>& base,
+                                        const std::vector<double>& weight, double lam, double lam0,
+                                        std::vector<char>& fresh, std::vector<char>& held)
+{
+    std::vector<PhaseResult> out = base;
+    held.assign(fresh.size(), 0);
+    std::vector<cplx> from, to;
+    for (std::size_t r = 0; r < fresh.size(); ++r) {
+        if (!fresh[r] || weight[r] > pk_carry_harmonic || !(last.lam[r] > 0.0) ||
+            !carriable(series.phase[r], last.lam[r] / lam0, lam / lam0))
+            continue;
+        held[r] = 1;
+        fresh[r] = 0;
+        out[r] = last.at[r];
+        series_at(series.phase[r], last.lam[r] / lam0, from);
+        series_at(series.phase[r], lam / lam0, to);
+        LeCoefficients& c = out[r].smith.c;
+        c = LeCoefficients{c.cfa + (to[0] - from[0]), c.cma + (to[1] - from[1]),
+                           c.cfq + (to[2] - from[2]), c.cmq + (to[3] - from[3])};
+    }
+    return out;
+}
+
 }  // namespace
 
 // In:  the case (RFREQ = lam0), its support compliance, a report-form mode
@@ -126,60 +178,6 @@ FlutterMode matched_mode(const FlutterResult& res, const FlutterMode& start,
 // the tolerance (in a tuned row every phase but the mode's own).
 namespace {
 
-// The exact passes' carry (follow_stage with a series): for each phase the
-// last coefficients computed exactly and their lam (0: none yet).
-struct ExactPhases {
-    std::vector<PhaseResult> at;
-    std::vector<double> lam;
-};
-
-// Whether phase r's series may carry its coefficients from w: w inside the
-// band and not within 1e-6 of a panel's width of a branch end (an acoustic
-// resonance crossing, where the slope is infinite).
-bool carriable(const PiecewiseSeries& s, double w)
-{
-    if (s.panels.empty() || w < s.lo() || w > s.hi()) return false;
-    for (const ChebyshevSeries& p : s.panels) {
-        const double near = 1e-6 * (p.hi - p.lo);
-        if (w < p.lo - near || w > p.hi + near) continue;
-        if ((p.branch_lo && w - p.lo < near) || (p.branch_hi && p.hi - w < near)) return false;
-    }
-    return true;
-}
-
-// The phases of an exact pass at lam with a carry: a phase that fresh asks
-// for whose harmonic (weight) is at most pk_carry_harmonic and whose series
-// is carriable at its last exact lam takes those coefficients moved along the
-// series' slope to lam (moved = true) or left as they are (moved = false)
-// instead of a new set (held[r] = 1; fresh[r] cleared); the others fresh as
-// given. base: the phases the pass starts from (reuse or the report form's).
-std::vector<PhaseResult> carried_phases(const ScreenCoefficients& carry, const ExactPhases& last,
-                                        const std::vector<PhaseResult>& base,
-                                        const std::vector<double>& weight, double lam, double lam0,
-                                        bool moved, std::vector<char>& fresh,
-                                        std::vector<char>& held)
-{
-    std::vector<PhaseResult> out = base;
-    held.assign(fresh.size(), 0);
-    std::vector<cplx> v, slope;
-    for (std::size_t r = 0; r < fresh.size(); ++r) {
-        const double w = last.lam[r] / lam0;
-        if (!fresh[r] || weight[r] > pk_carry_harmonic || !(last.lam[r] > 0.0) ||
-            !carriable(carry.phase[r], w))
-            continue;
-        held[r] = 1;
-        fresh[r] = 0;
-        out[r] = last.at[r];
-        if (!moved) continue;
-        series_at(carry.phase[r], w, v, &slope);
-        const double dw = (lam - last.lam[r]) / lam0;
-        LeCoefficients& c = out[r].smith.c;
-        c = LeCoefficients{c.cfa + dw * slope[0], c.cma + dw * slope[1], c.cfq + dw * slope[2],
-                           c.cmq + dw * slope[3]};
-    }
-    return out;
-}
-
 // The followed mode of one pass at lam (follow_stage): the eigenproblem of
 // the phases base (fresh: those computed anew; used: the phases it took), the
 // mode by Rayleigh-quotient iteration from shape (followed_by_rayleigh), or
@@ -198,20 +196,26 @@ FlutterMode pass_mode(const Case& c, const std::vector<double>& support, const F
     return m;
 }
 
-// The carry's bound: how far the held phases' move along the series (from
-// their last exact lam to lam) moves the frequency lam0 Re sqrt(1 + p) of the
-// mode m of a pass on the phases used: the mode again with those phases not
-// moved. The carry errs by the series' slope error times the same move, so
-// this bounds it wherever that slope is within 100 % of Smith's.
-double carry_bound(const Case& c, const std::vector<double>& support, const FlutterMode& start,
+// The carry's check: how far the held phases' carried change (the series'
+// change since their last exact lam) moves sqrt(1 + p) of the pass's mode m,
+// times lam0: the mode again with those phases not moved at all (infinite
+// when that mode cannot be found). The carry errs by the change of the
+// series' error over the same step, far less than the change itself where
+// the series follows Smith's coefficients: an estimate, not a bound (mistuned
+// TP125: 2.8e-12, the carry's error in p 8.0e-15).
+double carry_check(const Case& c, const std::vector<double>& support, const FlutterMode& start,
                    double dfr, double lam, std::vector<PhaseResult> used, const ExactPhases& last,
                    const std::vector<char>& held, const FlutterMode& m)
 {
     for (std::size_t r = 0; r < held.size(); ++r)
         if (held[r]) used[r] = last.at[r];
-    const FlutterMode h = pass_mode(c, support, start, dfr, lam, c.rfreq, &used,
-                                    std::vector<char>(c.nblade, 0), m.shape, false, nullptr);
-    return c.rfreq * std::fabs(std::sqrt(1.0 + h.p).real() - std::sqrt(1.0 + m.p).real());
+    try {
+        const FlutterMode h = pass_mode(c, support, start, dfr, lam, c.rfreq, &used,
+                                        std::vector<char>(c.nblade, 0), m.shape, false, nullptr);
+        return c.rfreq * std::abs(std::sqrt(1.0 + h.p) - std::sqrt(1.0 + m.p));
+    } catch (const NumericalFailure&) {
+        return std::numeric_limits<double>::infinity();
+    }
 }
 
 // One stage of consistent_mode: passes from lam (the search rf so far, the
@@ -222,44 +226,50 @@ double carry_bound(const Case& c, const std::vector<double>& support, const Flut
 // shape take the mode by Rayleigh-quotient iteration (followed_by_rayleigh),
 // the consistent one too (its residual pk_follow_residual |R|_F). With
 // guide, the phases having a series take its coefficients at lam (no
-// coefficient computed).
+// coefficient computed). With series (the exact stage after a guided one),
+// a pass after the first carries the phases carried_phases allows; one that
+// settles so must pass carry_check within the tolerance left, else it is made
+// again at the same lam with those phases computed (a pass more; the mode's
+// pk_carried counts the sets carried and kept).
 FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
                          const FlutterMode& start, double damping_frequency_ratio,
                          const std::vector<PhaseResult>* reuse, const ScreenCoefficients* guide,
-                         const ScreenCoefficients* carry, double& lam, std::vector<cplx>& shape,
+                         const ScreenCoefficients* series, double& lam, std::vector<cplx>& shape,
                          PkRoot& rf, bool by_frequency)
 {
     const bool strips = c.iblade == 3;
     const bool skip = can_reuse(c, start, reuse);
     std::vector<double> weight = start.harmonics;
     const double lam0 = strips ? 1.0 : c.rfreq;
+    if (guide || !skip) series = nullptr;
     ExactPhases last;
-    if (!carry || guide || !skip) carry = nullptr;
-    if (carry) last = ExactPhases{*reuse, std::vector<double>(c.nblade, 0.0)};
-    bool redo = false;  // the pass again, every phase exact: the carry's check failed
+    if (series) last = ExactPhases{*reuse, std::vector<double>(c.nblade, 0.0)};
+    std::vector<PhaseResult> redo;  // a carried pass's phases, its held ones to compute
+    std::vector<char> held(c.nblade, 0);
+    int carried_sets = 0;
     for (int it = 1; it <= pk_max_iterations; ++it) {
-        std::vector<char> fresh(c.nblade, 1), held(c.nblade, 0);
+        std::vector<char> fresh(c.nblade, 1);
         for (std::size_t r = 0; skip && r < weight.size(); ++r)
             fresh[r] = weight[r] > pk_phase_floor;
-        std::vector<PhaseResult> base, used;
-        if (guide) {
+        std::vector<PhaseResult> base = std::move(redo), used;
+        redo.clear();
+        if (!base.empty()) {
+            fresh = held;  // the carried pass again: only its held phases computed
+            held.assign(c.nblade, 0);
+        } else if (guide) {
             base = screen_phases(*guide, *reuse, lam, lam0);
             for (int r = 0; r < c.nblade; ++r)
                 fresh[r] = fresh[r] && guide->phase[r].panels.empty();
-        } else if (carry && !redo) {
-            base = carried_phases(*carry, last, *reuse, weight, lam, lam0, true, fresh, held);
+        } else if (series && it < pk_max_iterations) {
+            base = carried_phases(*series, last, *reuse, weight, lam, lam0, fresh, held);
         }
-        const bool carried = std::find(held.begin(), held.end(), 1) != held.end();
-        redo = false;
-        FlutterMode m = pass_mode(c, support, start, damping_frequency_ratio, lam, lam0,
-                                  !base.empty() ? &base
-                                      : skip    ? reuse
-                                                : nullptr,
+        const std::vector<PhaseResult>* from = !base.empty() ? &base : skip ? reuse : nullptr;
+        FlutterMode m = pass_mode(c, support, start, damping_frequency_ratio, lam, lam0, from,
                                   fresh, shape, it == 1 && by_frequency, &used);
         const double next = lam0 * std::sqrt(1.0 + m.p).real();
         if (!std::isfinite(next) || !(next > 0.0))
             throw NumericalFailure("IPK = 1: a mode's frequency is not positive");
-        for (int r = 0; carry && r < c.nblade; ++r)
+        for (int r = 0; series && r < c.nblade; ++r)
             if (fresh[r]) {
                 last.at[r] = used[r];
                 last.lam[r] = lam;
@@ -268,22 +278,27 @@ FlutterMode follow_stage(const Case& c, const std::vector<double>& support,
         if (skip && m.harmonics.size() == weight.size())
             for (std::size_t r = 0; r < weight.size(); ++r)
                 weight[r] = std::max(start.harmonics[r], m.harmonics[r]);
-        if (std::fabs(next - lam) <= pk_tolerance * lam) {
-            if (carried &&
-                std::fabs(next - lam) +
-                        carry_bound(c, support, start, damping_frequency_ratio, lam, used, last,
-                                    held, m) >
-                    pk_tolerance * lam) {
-                redo = true;
-                continue;
-            }
+        const int now = static_cast<int>(std::count(held.begin(), held.end(), 1));
+        const bool settled = std::fabs(next - lam) <= pk_tolerance * lam;
+        if (settled && now > 0 &&
+            std::fabs(next - lam) +
+                    carry_check(c, support, start, damping_frequency_ratio, lam, used, last, held,
+                                m) >
+                pk_tolerance * lam) {
+            redo = std::move(used);
+            continue;
+        }
+        carried_sets += now;
+        if (settled) {
             rf.slope = rf.evaluated && lam != rf.lam_prev
                 ? (next - lam - rf.f_prev) / (lam - rf.lam_prev)
                 : 0.0;
             m.pk_iterations = it;
+            m.pk_carried = carried_sets;
             m.rfreq_mode = strips ? lam * c.rfreq : lam;  // IBLADE = 3: the reference strip's
             return m;
         }
+        held.assign(c.nblade, 0);
         lam = pk_next_lam(rf, lam, next - lam);
     }
     std::ostringstream msg;

@@ -27,9 +27,9 @@ constexpr double pk_follow_overlap = 0.9;
 constexpr double pk_follow_residual = 1e-12;
 // The exact passes of a follow with the screen's series after the first: a
 // phase whose harmonic in the followed mode is at most pk_carry_harmonic
-// takes its last exact coefficients carried along the series' slope instead
-// of a new set, when the carry's bound keeps the settled mode within
-// pk_tolerance (else the pass is made again with every phase exact).
+// takes its last exact coefficients plus the series' change since, instead
+// of a new set, when the carry's check keeps the settled mode within
+// pk_tolerance (else the pass is made again with those phases computed).
 constexpr double pk_carry_harmonic = 0.02;
 
 // The screen of NPK > 0 (screen_modes): a loose p-k iteration of every mode,

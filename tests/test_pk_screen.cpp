@@ -10,6 +10,7 @@
 #include "pk.hpp"
 #include "pk_test_cases.hpp"
 #include "smith.hpp"
+#include "smith_kernel.hpp"
 
 #include <gtest/gtest.h>
 
@@ -139,10 +140,15 @@ TEST(PkScreen, InterpolatedCoefficientsAreSmithsAtTheScreensLam)
 // fitted to pk_screen_fit) is Smith's coefficient set on the full fit to ATOL
 // 1e-10 within pk_screen_fit of the largest coefficient. The fit drops
 // Chebyshev terms below pk_screen_fit of the kernel's largest and the
-// coefficients are integrals of the kernel, so their error is of that order;
-// measured: 5e-7 of the largest at TP125, 4.6e-6 and 4.9e-6 at the two hard
-// points (s/c 0.5, stagger 45 deg, M 0.8, lam 10; s/c 1, 30 deg, M 0.9,
-// lam 4), a margin of two or more. Half of TP125's phases at w 0.9, 1, 1.1.
+// coefficients are integrals of the kernel, so their error is of that order
+// (an empirical bound, the fit's error being what counts: ATOL 1e-6 alone
+// errs by 2e-8); measured (printed): 1.9e-7 of the largest at TP125, 8.9e-8
+// at w = 1.045 next to phase 33's crossing (1.04533; 3.3e-7 at that phase's
+// own series nodes next to it), 5.2e-6 and 3.1e-6 at
+// the two hard points (s/c 0.5, stagger 45 deg, M 0.8, lam 10; s/c 1,
+// 30 deg, M 0.9, lam 4), a margin of 1.9 at least. Half of TP125's phases
+// at w 0.9, 1, 1.045, 1.1. And the loose fit is shorter than the full one
+// (fewer Chebyshev terms of R on x > 0), so the nodes are cheaper.
 TEST(PkScreen, LooselyFittedNodesAreWithinTheFitTolerance)
 {
     struct Point {
@@ -151,6 +157,7 @@ TEST(PkScreen, LooselyFittedNodesAreWithinTheFitTolerance)
     };
     const Point points[] = {{0.8134, 29.75, 0.795, 1.79 * 0.9, 38},
                             {0.8134, 29.75, 0.795, 1.79, 38},
+                            {0.8134, 29.75, 0.795, 1.79 * 1.045, 38},
                             {0.8134, 29.75, 0.795, 1.79 * 1.1, 38},
                             {0.5, 45.0, 0.8, 10.0, 4},
                             {1.0, 30.0, 0.9, 4.0, 4}};
@@ -176,6 +183,9 @@ TEST(PkScreen, LooselyFittedNodesAreWithinTheFitTolerance)
                             std::abs(a.cfq - b.cfq), std::abs(a.cmq - b.cmq)});
             EXPECT_LE(err, pk_screen_fit * big) << "lam " << q.lam << " r " << r;
             worst = std::max(worst, err / big);
+            const smith_detail::Flow f = smith_detail::make_flow(exact_cascade, beta);
+            EXPECT_LT(smith_detail::fit_kernel(f, pk_screen_fit).reg[0].c.size(),
+                      smith_detail::fit_kernel(f).reg[0].c.size());
         }
         std::printf("  s/c %.4g M %.3g lam %.4g: node error %.1e of the largest coefficient\n",
                     q.soverc, q.mach, q.lam, worst);
@@ -253,14 +263,15 @@ TEST(PkScreen, MistunedTp125LeastStableAsNpk0)
 
 // Expected: with converged coefficients (the benchmark's case) the mistuned
 // TP125 deck's followed mode settles in two exact passes, the second
-// recomputing only the phases whose harmonic exceeds pk_carry_harmonic (16
-// of 38; the other 22 carried from the first pass along the series' slope,
-// a step of 4.7e-8 in lam), and is still a fixed point of Smith's
-// coefficients: rebuilt from scratch at its lam (every phase computed), the
-// eigenproblem has m.p among its eigenvalues and lam0 Re sqrt(1 + p) = lam
-// within pk_tolerance lam, what the carry's bound promises. 1e-12 for p: the
-// bound of the carry, 1.8e-12 in lam here, times |dp/dlam| below 1 (the
-// difference measured: 5e-15, printed).
+// carrying some phases from the first by the series' change over the step
+// (4.7e-8 in lam): at least one, and only phases whose harmonic in the
+// consistent mode is at most pk_carry_harmonic (the rule also asks it of the
+// start's). It is still a fixed point of Smith's coefficients: rebuilt from
+// scratch at its lam (every phase computed), the eigenproblem has m.p among
+// its eigenvalues and lam0 Re sqrt(1 + p) = lam within pk_tolerance lam, as
+// the carry's check estimates. For p the check allows lam0 |d sqrt(1 + p)|
+// up to pk_tolerance lam, so |dp| up to 2 |sqrt(1 + p)| pk_tolerance lam /
+// lam0 (2.2e-10 here); measured 8.0e-15 (printed) with 22 phases carried.
 TEST(PkScreen, CarriedConfirmingPassIsAFixedPointOfSmithsCoefficients)
 {
     Case c = reference_pk_case("fig13_tp125_mistuned.nml", 1, 1);
@@ -268,14 +279,18 @@ TEST(PkScreen, CarriedConfirmingPassIsAFixedPointOfSmithsCoefficients)
     const CaseResult r = analyse_case(c);
     const FlutterMode& m = r.eigen.modes.front();
     ASSERT_EQ(m.pk_iterations, 2);
+    int allowed = 0;
+    for (double h : m.harmonics) allowed += h <= pk_carry_harmonic;
+    EXPECT_GT(m.pk_carried, 0);
+    EXPECT_LE(m.pk_carried, allowed);
     std::size_t k = 0;
     const FlutterResult exact = rebuilt_at_own_lam(c, r.support, m, k);
     const cplx p = exact.modes[k].p;
-    const double dp = std::abs(p - m.p);
-    EXPECT_LT(dp, 1e-12);
-    const double lam = m.rfreq_mode;
+    const double dp = std::abs(p - m.p), lam = m.rfreq_mode;
+    EXPECT_LT(dp, 2.0 * std::abs(std::sqrt(1.0 + p)) * pk_tolerance * lam / c.rfreq);
     EXPECT_LE(std::fabs(c.rfreq * std::sqrt(1.0 + p).real() - lam), pk_tolerance * lam);
-    std::printf("  carried against exact coefficients: |dp| %.1e\n", dp);
+    std::printf("  %d phase sets carried; against exact coefficients |dp| %.1e\n", m.pk_carried,
+                dp);
 }
 
 // Expected: on the mistuned TP125 deck a phase with no crossing near its band
