@@ -529,14 +529,8 @@ TEST(Listing, BannerNamesTheModelsTheCasesUse)
 // eigenvalues are all distinct, and its table has no such note.
 TEST(Listing, CoincidingEigenvaluesAreNoted)
 {
-    Case lone;
-    lone.title = "UNCOUPLED";
-    lone.nblade = 4;
-    lone.fref_hz = 1000.0;
-    lone.iaero = 0;
-    lone.gamma.assign(4, 0.0);
-    lone.dpi.assign(4, 0.0);
-    lone.jrat.assign(4, 1.0);
+    const Case lone =
+        read_deck("UNCOUPLED\n&CASE NBLADE = 4, FREF = 1000., IAERO = 0 /\n", "t.nml", 1).at(0);
     const std::string all = case_listing(lone, analyse_case(lone));
     EXPECT_NE(all.find("ALL EIGENVALUES COINCIDE"), std::string::npos);
     const std::string dir = std::string(MF_SOURCE_DIR) + "/reference_cases/";
