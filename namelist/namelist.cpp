@@ -213,11 +213,12 @@ Error Reader::unknown(const std::string& name, const Pos& at) const
     return Error(at, m);
 }
 
-// Past an unknown name's subscript, '=' and values, to the next name or
-// the group's end. Strings and parentheses are skipped whole.
-void Reader::skip_assignment()
+// Past an unknown name's subscript, '=' and values (past_equals: the rest of
+// the values), to the next name or the group's end. Strings and parentheses
+// are skipped whole.
+void Reader::skip_assignment(bool past_equals)
 {
-    for (bool values = false;;) {
+    for (bool values = past_equals;;) {
         skip_space(c_);
         int ch = c_.peek();
         if (ch == kEof || ch == '/' || ch == '&' || ch == '$') return;

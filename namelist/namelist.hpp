@@ -90,6 +90,10 @@ struct Variable {
         std::size_t count = 0;
     };
     std::vector<List> lists;
+    // A value refused for its type (or a malformed number), the error
+    // recovered (read_group with recovered): the rest of that assignment
+    // was skipped.
+    bool rejected = false;
 };
 
 struct Group {
@@ -108,7 +112,8 @@ struct Group {
 // is found ("no &NAME group") or the group is not terminated. An unknown
 // variable name is named with the nearest declared one ("did you mean X?");
 // with recovered given, it is stored there instead and its values skipped, so
-// that the rest of the group is still read. A decimal comma given to a scalar
+// that the rest of the group is still read; so is a value of the wrong type
+// or a malformed number (the variable then marked rejected). A decimal comma given to a scalar
 // (`X = 0,7`) is named as such.
 Group read_group(const std::vector<std::string>& lines, std::size_t first_line,
                  const GroupSpec& spec, const std::string& file, std::size_t* next_line,

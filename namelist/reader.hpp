@@ -30,6 +30,13 @@ inline std::string upper(std::string s)
 
 // A read position in the lines; end of a line reads as '\n', past the last
 // line as kEof.
+// A value of the wrong type, or a malformed or out-of-range number, whose
+// text the reader has gone past: with a list for recovered errors the reader
+// stores it there, skips the assignment's other values and reads on.
+struct TypeError : Error {
+    using Error::Error;
+};
+
 struct Cursor {
     const std::vector<std::string>& lines;
     const std::string& file;
@@ -130,7 +137,7 @@ private:
     Variable& variable(const VarSpec* spec);
     void read_assignment();
     Error unknown(const std::string& name, const Pos& at) const;
-    void skip_assignment();
+    void skip_assignment(bool past_equals = false);
 
     // Subscripts (lexer.cpp).
     bool read_subscript_int(long long* v, Pos* p);

@@ -78,7 +78,18 @@ std::size_t Reader::read_values(Variable& var, const std::vector<std::size_t>& t
             after_value = true;
             continue;
         }
-        Value v = read_value(spec, designator);
+        Value v;
+        try {
+            v = read_value(spec, designator);
+        } catch (const TypeError& e) {
+            if (!recovered_) throw;
+            recovered_->push_back(e);
+            var.rejected = true;
+            if (spec.dims.empty() && !var.scalar_names.empty())
+                var.scalar_names.pop_back();  // the refused assignment gave nothing
+            skip_assignment(true);
+            return k;
+        }
         if (static_cast<std::size_t>(rep) > targets.size() - k) too_many(item, rep, has_rep);
         for (long long r = 0; r < rep; ++r) var.elem[targets[k++]] = v;
         after_value = true;
@@ -114,30 +125,31 @@ Value Reader::read_value(const VarSpec& spec, const std::string& designator)
         designator + "'";
     if (spec.type == Type::Character) {
         if (ch != '\'' && ch != '"')
-            throw Error(v.pos, want + " (a string in quotes), found '" + read_token(c_) + "'");
+            throw TypeError(v.pos, want + " (a string in quotes), found '" + read_token(c_) + "'");
         v.s = read_string();
         return v;
     }
     if (spec.type == Type::Complex) {
-        if (ch == '\'' || ch == '"') throw Error(v.pos, want + " (re,im), found a string");
-        if (ch != '(') throw Error(v.pos, want + " (re,im), found '" + read_token(c_) + "'");
+        if (ch == '\'' || ch == '"') throw TypeError(v.pos, want + " (re,im), found a string");
+        if (ch != '(') throw TypeError(v.pos, want + " (re,im), found '" + read_token(c_) + "'");
         v.z = read_complex(designator);
         return v;
     }
-    if (ch == '\'' || ch == '"') throw Error(v.pos, want + ", found a string");
-    if (ch == '(') throw Error(v.pos, want + ", found a complex value");
+    if (ch == '\'' || ch == '"') throw TypeError(v.pos, want + ", found a string");
+    if (ch == '(') throw TypeError(v.pos, want + ", found a complex value");
     if (ch == ')') throw Error(v.pos, "unbalanced parentheses: ')' without '('");
     std::string t = read_token(c_);
     if (spec.type == Type::Integer) {
         int rc = convert_integer(t, &v.i);
         if (rc == 2)
-            throw Error(v.pos,
-                        "integer " + t + " for '" + designator +
-                            "' is outside the range of a default INTEGER; allowed -2147483648 to "
-                            "2147483647");
+            throw TypeError(
+                v.pos,
+                "integer " + t + " for '" + designator +
+                    "' is outside the range of a default INTEGER; allowed -2147483648 to "
+                    "2147483647");
         if (rc == 0) return v;
-        if (convert_real(t)) throw Error(v.pos, want + ", found the real number '" + t + "'");
-        throw Error(v.pos, want + ", found '" + t + "'");
+        if (convert_real(t)) throw TypeError(v.pos, want + ", found the real number '" + t + "'");
+        throw TypeError(v.pos, want + ", found '" + t + "'");
     }
     if (spec.type == Type::Real) {
         v.r = real_or_throw(t, v.pos, want);
@@ -147,7 +159,7 @@ Value Reader::read_value(const VarSpec& spec, const std::string& designator)
     std::size_t i = (t.size() > 1 && t[0] == '.') ? 1 : 0;
     char first = i < t.size() ? to_upper(t[i]) : ' ';
     if (first != 'T' && first != 'F')
-        throw Error(v.pos, want + " (T, F, .TRUE. or .FALSE.), found '" + t + "'");
+        throw TypeError(v.pos, want + " (T, F, .TRUE. or .FALSE.), found '" + t + "'");
     v.l = (first == 'T');
     return v;
 }
@@ -157,13 +169,13 @@ double Reader::real_or_throw(const std::string& t, const Pos& at, const std::str
     std::optional<double> r = convert_real(t);
     if (!r) {
         if (t.empty()) throw Error(at, want + ", found " + show(c_.peek()));
-        if (is_alpha(t[0])) throw Error(at, want + ", found '" + t + "'");
-        throw Error(at,
-                    want + ", found the malformed number '" + t +
-                        "' (forms: 2, -1.5, .5, 1., 1.5E-3, 1.5D-3, 1.5-3)");
+        if (is_alpha(t[0])) throw TypeError(at, want + ", found '" + t + "'");
+        throw TypeError(at,
+                        want + ", found the malformed number '" + t +
+                            "' (forms: 2, -1.5, .5, 1., 1.5E-3, 1.5D-3, 1.5-3)");
     }
     if (!std::isfinite(*r))
-        throw Error(at, "real number '" + t + "' is outside the range of DOUBLE PRECISION");
+        throw TypeError(at, "real number '" + t + "' is outside the range of DOUBLE PRECISION");
     return *r;
 }
 

@@ -259,6 +259,7 @@ Case namelist_case(const std::vector<std::string>& lines, std::size_t start,
         }
         for (const nml::Variable::List& l : var.lists)
             in.lists.push_back({var.spec->name, l.count, l.pos});
+        if (var.rejected) in.rejected.insert(var.spec->name);
     }
     in.number = number;
     in.title = title;

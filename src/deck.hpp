@@ -17,6 +17,7 @@
 
 #include <complex>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -289,6 +290,9 @@ struct CaseInput {
     std::map<std::string, nml::Pos> absent_at;
     std::vector<ListGiven> lists;
     std::vector<nml::Error> errors;  // the reader's own, found and gone past
+    // Variables the reader refused a value of (a wrong type; its error in
+    // errors): given, but neither checked further nor missing.
+    std::set<std::string> rejected;
 };
 
 // Applies the defaults, checks every value, every index against NBLADE, every

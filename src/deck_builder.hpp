@@ -30,7 +30,10 @@ std::vector<std::string> usable_sweeps(int iaero, int nmc, bool strips);
 
 class Builder {
 public:
-    explicit Builder(const CaseInput& in) : in_(in) { bad_.list = in.errors; }
+    explicit Builder(const CaseInput& in) : in_(in), given_bad_(in.rejected)
+    {
+        bad_.list = in.errors;
+    }
     Case build();
 
 private:

@@ -76,12 +76,14 @@ void Builder::check_indices()
     }
 }
 
-// A per-blade array given as a plain list must give every blade.
+// A per-blade array given as a plain list must give every blade (unless the
+// reader refused one of its values: its list is cut short there).
 void Builder::check_lists()
 {
     for (const ListGiven& l : in_.lists) {
         const DeckVariable* dv = find_deck_variable(l.name);
-        if (!dv || dv->rank != 1 || dv->type == Type::Complex) continue;
+        if (!dv || dv->rank != 1 || dv->type == Type::Complex || in_.rejected.count(l.name))
+            continue;
         const std::string index = index_names(*dv).at(0);
         const int all = index_hi(index, counts_) - index_lo(index) + 1;
         if (l.count >= static_cast<std::size_t>(all)) continue;

@@ -574,13 +574,18 @@ TEST(Deck, LongTitleWarnsAndStrictRefuses)
 }
 
 // Expected: a misspelt name gone past, then a syntax error in the same group:
-// both reported (line 2 then line 3), and the reading stops there (the third
-// case's error is not reached).
+// both reported (line 2 then line 3), and the reading stops there (the next
+// case's error is not reached). A malformed number is not a syntax error:
+// it is reported and the reading goes on, to the next case's error.
 TEST(Deck, RecoveredNameThenSyntaxError)
 {
-    EXPECT_EQ(error_of("T\n&CASE NBLADE=2, FREF=1., IAERO=0, IVECC=1,\n MACH=1..2 /\n"
+    EXPECT_EQ(error_of("T\n&CASE NBLADE=2, FREF=1., IAERO=0, IVECC=1,\n MACH=) /\n"
                        "U\n&CASE NBLADE=1 /\n"),
               "t.deck:2:35: error: unknown variable 'IVECC' in group &CASE; did you mean IVEC?\n"
+              "t.deck:3:7: error: unbalanced parentheses: ')' without '('");
+    EXPECT_EQ(error_of("T\n&CASE NBLADE=2, FREF=1., IAERO=0,\n MACH=1..2 /\n"
+                       "U\n&CASE NBLADE=1, FREF=1., IAERO=0 /\n"),
               "t.deck:3:7: error: expected a real value for 'MACH', found the malformed number "
-              "'1..2' (forms: 2, -1.5, .5, 1., 1.5E-3, 1.5D-3, 1.5-3)");
+              "'1..2' (forms: 2, -1.5, .5, 1., 1.5E-3, 1.5D-3, 1.5-3)\n"
+              "t.deck:5:14: error: NBLADE = 1 is out of range; allowed 2 <= NBLADE <= 2000");
 }
