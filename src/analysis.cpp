@@ -5,6 +5,7 @@
 
 #include "failure.hpp"
 #include "pk.hpp"
+#include "progress.hpp"
 #include "strips.hpp"
 
 #include <algorithm>
@@ -70,6 +71,8 @@ static std::vector<PhaseResult> aerodynamics(const Case& c, const CaseResult* re
             if (c.iaero == 1) {
                 ph.smith = smith_coefficients(cascade, ph.beta, options);
                 ph.have_le = true;
+                // a whole set (the case's own, a sweep node's): a long single case shows it
+                if (!reuse) progress_step("coefficient sets", n);
                 ph.subresonant = subresonant(cascade, ph.beta);
                 for (double b : {out.resonance.beta_plus, out.resonance.beta_minus}) {
                     const double d = std::fabs(std::remainder(ph.beta - b, 2.0 * pi));

@@ -4,6 +4,7 @@
 #include "failure.hpp"
 #include "parallel.hpp"
 #include "pk.hpp"
+#include "progress.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -145,6 +146,7 @@ std::vector<std::vector<PhaseResult>> strip_aerodynamics(
         [&](int i) {
             const int j = i / n, r = i % n + 1;
             if (!reused[j]) out[j][r - 1] = strip_phase(c, j, r, cascades[j], options);
+            progress_step("coefficient sets", ns * n);
         },
         [&](int i, Bytes& b) {
             if (!reused[i / n])
@@ -153,7 +155,8 @@ std::vector<std::vector<PhaseResult>> strip_aerodynamics(
         [&](int i, Bytes& b) {
             if (!reused[i / n])
                 phase_fields(out[i / n][i % n], [&](auto&... v) { b.get_each(v...); });
-        });
+        },
+        DistributedOptions{"coefficient sets"});
     return out;
 }
 

@@ -567,3 +567,29 @@ TEST(Listing, CoincidingEigenvaluesAreNoted)
     EXPECT_EQ(none.find("ONE EIGENVALUE OF SEVERAL MODES"), std::string::npos);
     EXPECT_EQ(none.find("ALL EIGENVALUES COINCIDE"), std::string::npos);
 }
+
+// Expected: a single case shows progress too: its coefficient sets (38 for
+// the TP125 deck, one per phase) are a counted loop of the progress line,
+// while the deck's one case is not shown; the listing is the one --quiet
+// writes.
+TEST(Run, ProgressOfASingleCaseCountsItsCoefficientSets)
+{
+    std::string progress, quiet_progress;
+    std::ostringstream out, quiet_out;
+    RunOptions opt;
+    opt.decks = {std::string(MF_SOURCE_DIR) + "/reference_cases/fig09_tp125.nml"};
+    opt.out = &out;
+    opt.progress_sink = &progress;
+    opt.progress_delay_s = 0.0;
+    opt.progress_interval_s = 0.0;
+    ASSERT_EQ(run_decks(opt).status, exit_done);
+    opt.quiet = true;
+    opt.out = &quiet_out;
+    opt.progress_sink = &quiet_progress;
+    ASSERT_EQ(run_decks(opt).status, exit_done);
+    EXPECT_NE(progress.find("mistflut: coefficient sets 1/38"), std::string::npos) << progress;
+    EXPECT_NE(progress.find("coefficient sets 37/38"), std::string::npos) << progress;
+    EXPECT_EQ(progress.find("cases analysed"), std::string::npos) << progress;
+    EXPECT_EQ(quiet_progress, "");
+    EXPECT_EQ(out.str(), quiet_out.str());
+}
