@@ -324,14 +324,12 @@ std::string coincidence_note(const std::vector<FlutterMode>& modes)
     if (count == 0) return "";
     if (count == static_cast<long>(modes.size()) && modes.size() > 2 &&
         std::abs(modes.front().nu - modes.back().nu) <= 1e-9 * scale)
-        return "  ALL EIGENVALUES COINCIDE: ANY SHAPE IS A MODE, SO THE SHAPES AND THE ND LISTED "
-               "ARE"
-               " ONE CHOICE, NOT A PROPERTY OF THE ROTOR.\n";
-    return "  ROWS WITH THE SAME NU ARE ONE EIGENVALUE OF SEVERAL MODES (A TUNED ROW'S STANDING "
-           "WAVES"
-           " OF +ND AND -ND, OR\n  IDENTICAL BLADES NOT COUPLED): ANY COMBINATION OF THEM IS A "
-           "MODE, SO"
-           " THEIR SHAPES AND ND ARE ONE CHOICE.\n";
+        return "  ALL EIGENVALUES COINCIDE: ANY SHAPE IS A MODE, SO THE SHAPES AND THE ND"
+               " LISTED ARE ONE CHOICE, NOT A PROPERTY OF THE ROTOR.\n";
+    return "  ROWS WITH THE SAME NU ARE ONE EIGENVALUE OF SEVERAL MODES (A TUNED ROW'S"
+           " STANDING WAVES OF +ND AND -ND, OR\n"
+           "  IDENTICAL BLADES NOT COUPLED): ANY COMBINATION OF THEM IS A MODE, SO THEIR"
+           " SHAPES AND ND ARE ONE CHOICE.\n";
 }
 
 std::string eigen_section(const Case& c, const CaseResult& r)
