@@ -319,16 +319,13 @@ namespace {
 // of the report form's, no support: IMECH = 0) has m.p among its eigenvalues
 // (1e-9: the last step's change of lam, below 1e-10 lam, times dp/dlam, about
 // 2 here as the iteration shows, plus rounding).
-void expect_fixed_point(Case c, const FlutterMode& m)
+void expect_fixed_point(const Case& c, const FlutterMode& m)
 {
     const double lam0 = c.rfreq, lam = m.rfreq_mode;
     EXPECT_NEAR(lam, lam0 * std::sqrt(1.0 + m.p).real(), 1e-9 * lam);
-    c.rfreq = lam;
-    const FlutterInput in = flutter_input(c, case_phases(c), {}, 1.0);
-    const FlutterResult r = eigen_of(in, assemble_z_pk(in, lam0));
-    double best = 1e300;
-    for (const FlutterMode& x : r.modes) best = std::min(best, std::abs(x.p - m.p));
-    EXPECT_LT(best, 1e-9);
+    std::size_t k = 0;
+    const FlutterResult r = rebuilt_at_own_lam(c, {}, m, k);
+    EXPECT_LT(std::abs(r.modes[k].p - m.p), 1e-9);
 }
 
 }  // namespace
